@@ -1,0 +1,9 @@
+# The `nodlab` program: thin wrappers that translate between the command line and the libraries.
+add_library(nodlab_cli_lib prepared_run.cc run_command.cc bench_command.cc)
+nodlab_target_options(nodlab_cli_lib)
+target_link_libraries(nodlab_cli_lib PUBLIC nodlab_scenario nodlab_sim nodlab_metrics
+                      PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(nodlab main.cc)
+nodlab_target_options(nodlab)
+target_link_libraries(nodlab PRIVATE nodlab_cli_lib CLI11::CLI11)

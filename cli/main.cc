@@ -1,0 +1,82 @@
+// nodlab: the command-line front end. Each subcommand lives in its own file; this one only
+// declares the interface and maps errors to exit codes.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/bench_command.h"
+#include "cli/prepared_run.h"
+#include "cli/run_command.h"
+#include "scenarios/scenario.h"
+
+namespace {
+
+using nodlab::cli::kExitBadInput;
+using nodlab::cli::kExitInternal;
+
+void AddRun(CLI::App& app, nodlab::cli::RunOptions& run, int& result) {
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Fly a scenario and write scenario.yaml, ground_truth.tum and flight.json");
+  cmd->add_option("scenario", run.scenario_path,
+                  "scenario YAML file (default: scenarios/indoor_loop.yaml)");
+  cmd->add_option("--out", run.out_dir, "output folder (default: runs/<scenario name>)");
+  cmd->add_option("--seed", run.seed, "override the scenario's seed");
+  cmd->add_option("--speed", run.speed_mps, "override mission.speed_mps [m/s]");
+  cmd->add_option("--turn-rate", run.turn_rate_radps, "override mission.turn_rate_radps [rad/s]");
+  cmd->add_option("--set", run.overrides,
+                  "override any scenario key by its dotted path, KEY=VALUE (repeatable); "
+                  "`nodlab keys` lists them");
+  cmd->callback([&] { result = nodlab::cli::RunScenario(run); });
+}
+
+struct BenchOptions {
+  std::string scenario;
+  bool json = false;
+};
+
+void AddBench(CLI::App& app, BenchOptions& options, int& result) {
+  CLI::App* bench = app.add_subcommand("bench", "Measure figures of merit");
+  bench->require_subcommand(1);
+  CLI::App* sim = bench->add_subcommand(
+      "sim", "Physics + controller real-time factor on the default mission, one core");
+  sim->add_option("--scenario", options.scenario,
+                  "scenario to fly (default: scenarios/indoor_loop.yaml)");
+  sim->add_flag("--json", options.json,
+                "print one JSON object (key realtime_factor) instead of a table");
+  sim->callback([&] { result = nodlab::cli::BenchSim(options.scenario, options.json); });
+}
+
+void AddKeys(CLI::App& app, int& result) {
+  CLI::App* keys = app.add_subcommand("keys", "List every scenario key with type, range, default");
+  keys->callback([&] {
+    std::fputs(nodlab::scenario::ScenarioKeyReference().c_str(), stdout);
+    result = 0;
+  });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"nodlab: a deterministic simulation and HIL testbed for a nodding-LiDAR UAV"};
+  app.require_subcommand(1);
+  int result = 0;
+  nodlab::cli::RunOptions run;
+  AddRun(app, run, result);
+  BenchOptions bench;
+  AddBench(app, bench, result);
+  AddKeys(app, result);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const nodlab::cli::InputError& e) {
+    std::fprintf(stderr, "nodlab: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "nodlab: %s\n", e.what());
+    return kExitInternal;
+  }
+  return result;
+}

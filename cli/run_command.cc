@@ -1,0 +1,157 @@
+#include "cli/run_command.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/prepared_run.h"
+#include "metrics/tum_trajectory.h"
+
+namespace nodlab::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string Number(double v) {
+  std::ostringstream out;
+  out.precision(17);
+  out << v;
+  return out.str();
+}
+
+// The live line on a terminal: sim time and real-time factor. Silent when stderr is not a tty.
+class ProgressLine {
+ public:
+  ProgressLine() : enabled_(isatty(STDERR_FILENO)), start_(Clock::now()), last_(start_) {}
+  void Update(double sim_s) {
+    if (!enabled_) return;
+    const Clock::time_point now = Clock::now();
+    if (now - last_ < std::chrono::milliseconds(200)) return;
+    last_ = now;
+    const double wall = std::chrono::duration<double>(now - start_).count();
+    std::fprintf(stderr, "\r  sim %7.1f s   %6.0fx real time ", sim_s, sim_s / wall);
+    std::fflush(stderr);
+  }
+  void Finish() {
+    if (enabled_) std::fprintf(stderr, "\r%50s\r", "");
+  }
+
+ private:
+  bool enabled_;
+  Clock::time_point start_, last_;
+};
+
+nlohmann::json FlightJson(const sim::Simulation& sim, double wall_s) {
+  const sim::FlightStats& st = sim.stats();
+  nlohmann::json j = {
+      {"status", sim::FlightStatusName(sim.status())},
+      {"sim_time_s", sim.time_s()},
+      {"wall_time_s", wall_s},
+      {"realtime_factor", wall_s > 0 ? sim.time_s() / wall_s : 0.0},
+      {"planned_path_length_m", sim.trajectory().route_length_m()},
+      {"path_length_m", st.path_length_m},
+      {"max_speed_mps", st.max_speed_mps},
+      {"max_turn_rate_radps", st.max_turn_rate_radps},
+      {"max_tracking_error_m", st.max_tracking_error_m},
+      {"landing_error_m", st.landing_error_m},
+  };
+  if (sim.crash()) {
+    const sim::Contact& c = *sim.crash();
+    j["crash"] = {{"t_s", sim.time_s()},
+                  {"vehicle_geom", c.vehicle_geom},
+                  {"world_geom", c.world_geom},
+                  {"position_m", {c.position_m.x(), c.position_m.y(), c.position_m.z()}}};
+  }
+  return j;
+}
+
+void WriteText(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error(path.string() + ": write failed");
+}
+
+std::string FailureLine(const sim::Simulation& sim) {
+  char line[512];
+  if (sim.crash()) {
+    const sim::Contact& c = *sim.crash();
+    std::snprintf(line, sizeof(line), "crash at t=%.3f s: %s hit '%s' at (%.2f, %.2f, %.2f)",
+                  sim.time_s(), c.vehicle_geom.c_str(), c.world_geom.c_str(), c.position_m.x(),
+                  c.position_m.y(), c.position_m.z());
+  } else {
+    std::snprintf(line, sizeof(line), "the vehicle had not landed at t=%.3f s (%.1f s planned)",
+                  sim.time_s(), sim.trajectory().duration_s());
+  }
+  return line;
+}
+
+}  // namespace
+
+std::vector<std::string> CollectOverrides(const RunOptions& options) {
+  std::vector<std::string> overrides;
+  if (options.seed) overrides.push_back("seed=" + std::to_string(*options.seed));
+  if (options.speed_mps) overrides.push_back("mission.speed_mps=" + Number(*options.speed_mps));
+  if (options.turn_rate_radps) {
+    overrides.push_back("mission.turn_rate_radps=" + Number(*options.turn_rate_radps));
+  }
+  overrides.insert(overrides.end(), options.overrides.begin(), options.overrides.end());
+  return overrides;
+}
+
+int RunScenario(const RunOptions& options) {
+  const std::string path =
+      options.scenario_path.empty() ? scenario::DefaultScenarioPath() : options.scenario_path;
+  PreparedRun run = PrepareRun(path, CollectOverrides(options));
+  const fs::path out =
+      options.out_dir.empty() ? fs::path("runs") / fs::path(path).stem() : fs::path(options.out_dir);
+  fs::create_directories(out);
+  WriteText(out / "scenario.yaml", scenario::ScenarioToYaml(run.scenario));
+
+  sim::Simulation& sim = *run.simulation;
+  metrics::TumWriter ground_truth((out / "ground_truth.tum").string());
+  const int64_t decimation = static_cast<int64_t>(
+      std::llround(1.0 / (run.scenario.output.ground_truth_rate_hz * sim.model()->opt.timestep)));
+  ProgressLine progress;
+  const Clock::time_point start = Clock::now();
+  auto record = [&] {
+    const sim::BodyPose pose = sim.body_pose();
+    ground_truth.Write(sim.time_s(), pose.p_world_m, pose.q_world_body);
+  };
+  record();
+  while (sim.running()) {
+    sim.Step();
+    if (sim.step_count() % decimation == 0) record();
+    progress.Update(sim.time_s());
+  }
+  progress.Finish();
+  ground_truth.Close();
+  const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  const nlohmann::json flight = FlightJson(sim, wall_s);
+  WriteText(out / "flight.json", flight.dump(2) + "\n");
+
+  const sim::FlightStats& st = sim.stats();
+  std::printf("%s: %s after %.1f s sim (%.0fx real time)\n", run.scenario.file.c_str(),
+              sim::FlightStatusName(sim.status()), sim.time_s(), sim.time_s() / wall_s);
+  std::printf("  flown %.1f m (planned %.1f m), max speed %.2f m/s, max turn rate %.2f rad/s\n",
+              st.path_length_m, sim.trajectory().route_length_m(), st.max_speed_mps,
+              st.max_turn_rate_radps);
+  std::printf("  max tracking error %.3f m, landed %.3f m from the take-off point\n",
+              st.max_tracking_error_m, st.landing_error_m);
+  std::printf("  wrote %s/{scenario.yaml,ground_truth.tum,flight.json}\n", out.string().c_str());
+  if (sim.status() != sim::FlightStatus::kLanded) {
+    std::fprintf(stderr, "nodlab run: %s; kept what was recorded in %s\n",
+                 FailureLine(sim).c_str(), out.string().c_str());
+    return kExitRunFailed;
+  }
+  return kExitOk;
+}
+
+}  // namespace nodlab::cli

@@ -1,0 +1,58 @@
+// A scenario: everything a run needs, read from a YAML file with strict checking. Every key, its
+// default and its range are listed by `nodlab keys`; the fully resolved scenario is written with
+// each run as scenario.yaml, so any run can be repeated from its own output.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "scenarios/config_schema.h"
+#include "sim/simulation.h"
+
+namespace nodlab::scenario {
+
+struct OutputConfig {
+  // Rate of ground_truth.tum [Hz]; must divide the physics rate.
+  double ground_truth_rate_hz = 200.0;
+};
+
+struct Scenario {
+  // MJCF file of static geometry the vehicle flies through.
+  std::string world;
+  // MJCF file of the vehicle (the H-frame UAV unless changed).
+  std::string vehicle;
+  // Selects the drift target: 1% indoors, 2.5% outdoors (LOAM's published figures).
+  std::string environment = "indoor";
+  // Every random stream of the run derives from it.
+  uint64_t seed = 1;
+  sim::FlightSetup flight;
+  OutputConfig output;
+
+  // Where each key's value came from ("file:line", "--set"), for later error messages.
+  Origins origins;
+  std::string file;  // the scenario file read, empty for the built-in defaults
+};
+
+// Folder holding scenarios/, sim/worlds/ and sim/uav_hframe/: $NODLAB_DATA_DIR, else the source
+// tree this binary was built from.
+std::string DataDir();
+std::string DefaultScenarioPath();
+
+// A scenario with every key at its default.
+Scenario DefaultScenario();
+
+// Reads the file, applies the overrides ("key=value") in order and checks the result. Throws
+// ConfigError with a one-line message naming the file, line and key.
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides);
+
+// The scenario as a YAML document that LoadScenario reads back to the same values.
+std::string ScenarioToYaml(const Scenario& scenario);
+
+// One entry per key: type, range, default and meaning.
+std::string ScenarioKeyReference();
+
+// The origin of a key's value, or the scenario file when it kept its default.
+std::string OriginOf(const Scenario& scenario, const std::string& key);
+
+}  // namespace nodlab::scenario

@@ -1,0 +1,158 @@
+#include "sim/world_model.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <system_error>
+
+#include <tinyxml2.h>
+
+#include "sim/sim_error.h"
+
+namespace nodlab::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using tinyxml2::XMLDocument;
+using tinyxml2::XMLElement;
+
+std::string Where(const std::string& path, const XMLElement* e) {
+  return path + ":" + std::to_string(e->GetLineNum());
+}
+
+// Elements that would give the world moving parts or its own physics settings.
+void CheckStatic(const std::string& path, const XMLElement* e) {
+  static const std::set<std::string> kForbidden = {"joint",    "freejoint", "actuator",
+                                                   "tendon",   "equality",  "sensor",
+                                                   "keyframe", "include",   "composite"};
+  for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    if (kForbidden.count(c->Name())) {
+      throw SimError(Where(path, c) + ": a world holds static geometry only; <" +
+                     std::string(c->Name()) + "> is not allowed");
+    }
+    CheckStatic(path, c);
+  }
+}
+
+// Converts euler and axis-angle attributes from degrees to radians throughout.
+void AnglesToRadians(XMLElement* e) {
+  for (XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    for (const char* attr : {"euler", "axisangle"}) {
+      const char* text = c->Attribute(attr);
+      if (!text) continue;
+      std::istringstream in(text);
+      std::ostringstream out;
+      out.precision(17);
+      double v[4];
+      int n = 0;
+      while (n < 4 && in >> v[n]) ++n;
+      const int first_angle = std::string(attr) == "euler" ? 0 : 3;
+      for (int i = 0; i < n; ++i) {
+        out << (i ? " " : "") << (i >= first_angle ? v[i] * M_PI / 180.0 : v[i]);
+      }
+      c->SetAttribute(attr, out.str().c_str());
+    }
+    AnglesToRadians(c);
+  }
+}
+
+// Reads the world's <compiler>, returns the absolute mesh directory, and strips the settings the
+// wrapper takes over.
+std::string TakeOverCompiler(XMLElement* root, const fs::path& world_dir, bool* degrees) {
+  fs::path mesh_dir = world_dir;
+  *degrees = true;  // MuJoCo's default
+  for (XMLElement* c = root->FirstChildElement("compiler"); c;
+       c = c->NextSiblingElement("compiler")) {
+    if (const char* dir = c->Attribute("meshdir")) mesh_dir = world_dir / dir;
+    if (const char* angle = c->Attribute("angle")) *degrees = std::string(angle) != "radian";
+    for (const char* attr : {"meshdir", "texturedir", "angle", "assetdir"}) c->DeleteAttribute(attr);
+  }
+  return mesh_dir.lexically_normal().string();
+}
+
+void RemoveElements(XMLElement* root, const char* name) {
+  while (XMLElement* e = root->FirstChildElement(name)) root->DeleteChild(e);
+}
+
+void WriteFile(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw SimError(path.string() + ": cannot write the generated model");
+}
+
+// A private temporary directory, removed when the load is done.
+class ScratchDir {
+ public:
+  ScratchDir() {
+    std::string tmpl = (fs::temp_directory_path() / "nodlab-model-XXXXXX").string();
+    if (!mkdtemp(tmpl.data())) throw SimError("cannot create a temporary directory for the model");
+    path_ = tmpl;
+  }
+  ~ScratchDir() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+void ParseFile(const std::string& path, const char* what, XMLDocument* doc) {
+  if (!fs::is_regular_file(path)) throw SimError(std::string(what) + " '" + path + "': no such file");
+  if (doc->LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) {
+    throw SimError(path + ":" + std::to_string(doc->ErrorLineNum()) + ": " + doc->ErrorStr());
+  }
+  if (!doc->RootElement() || std::string(doc->RootElement()->Name()) != "mujoco") {
+    throw SimError(path + ": not an MJCF file (its root element is not <mujoco>)");
+  }
+}
+
+}  // namespace
+
+WorldModel WorldModel::Load(const std::string& world_path, const std::string& vehicle_path) {
+  const fs::path world = fs::absolute(world_path).lexically_normal();
+  XMLDocument doc;
+  ParseFile(world.string(), "world", &doc);
+  XMLElement* root = doc.RootElement();
+  CheckStatic(world.string(), root);
+  bool degrees = true;
+  const std::string mesh_dir = TakeOverCompiler(root, world.parent_path(), &degrees);
+  if (degrees) AnglesToRadians(root);
+  for (const char* settings : {"option", "size", "visual", "statistic"}) {
+    RemoveElements(root, settings);
+  }
+
+  ScratchDir scratch;
+  tinyxml2::XMLPrinter world_text;
+  doc.Print(&world_text);
+  WriteFile(scratch.path() / "world.xml", world_text.CStr());
+  XMLDocument vehicle;
+  ParseFile(fs::absolute(vehicle_path).string(), "vehicle model", &vehicle);
+  tinyxml2::XMLPrinter vehicle_text;
+  vehicle.Print(&vehicle_text);
+  WriteFile(scratch.path() / "vehicle.xml", vehicle_text.CStr());
+  WriteFile(scratch.path() / "model.xml",
+            "<mujoco model=\"nodlab\">\n  <compiler angle=\"radian\" meshdir=\"" + mesh_dir +
+                "\" texturedir=\"" + mesh_dir +
+                "\"/>\n  <include file=\"world.xml\"/>\n  <include file=\"vehicle.xml\"/>\n"
+                "</mujoco>\n");
+
+  char error[1024] = "";
+  mjModel* model =
+      mj_loadXML((scratch.path() / "model.xml").c_str(), nullptr, error, sizeof(error));
+  if (!model) {
+    std::string message(error);
+    for (char& ch : message) {
+      if (ch == '\n') ch = ' ';
+    }
+    throw SimError("world '" + world.string() + "': MuJoCo cannot load it: " + message);
+  }
+  WorldModel result(model, world.string());
+  return result;
+}
+
+}  // namespace nodlab::sim

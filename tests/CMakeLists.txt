@@ -1,0 +1,1 @@
+# Catch2 tests, added with the code they test.
