@@ -12,7 +12,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Line(const YAML::Node& node) { return std::to_string(node.Mark().line + 1); }
+int Line(const YAML::Node& node) { return node.Mark().line + 1; }
 
 std::string Text(const YAML::Node& node) {
   if (node.IsScalar()) return "'" + node.Scalar() + "'";
@@ -166,10 +166,9 @@ void ConfigSchema::Points3(const std::string& key, std::vector<Eigen::Vector3d>*
            try {
              points.push_back(ParsePoint<3>(n[i], min, max));
            } catch (const ConfigError& e) {
-             throw ConfigError(item + ": " + e.what());
+             throw ElementError(item + ": " + e.what(), Line(n[i]));
            }
-           (*origins)[key + item] = source.label == "--set" ? source.label
-               : source.label.substr(0, source.label.rfind(':') + 1) + Line(n[i]);
+           (*origins)[key + item] = source.AtLine(Line(n[i])).Label();
          }
          *value = points;
        },
@@ -182,19 +181,20 @@ void ConfigSchema::Points3(const std::string& key, std::vector<Eigen::Vector3d>*
 void ConfigSchema::ParseInto(const Field& field, const YAML::Node& value, const Source& source) {
   try {
     field.parse(value, source, &origins_);
-  } catch (const ConfigError& e) {
+  } catch (const ElementError& e) {
     // List elements name themselves: "mission.waypoints_m[3]: ...".
-    const std::string what = e.what();
-    throw ConfigError(source.label + ": " + field.key + (what[0] == '[' ? "" : ": ") + what);
+    throw ConfigError(source.AtLine(e.line()).Label() + ": " + field.key + e.what());
+  } catch (const ConfigError& e) {
+    throw ConfigError(source.Label() + ": " + field.key + ": " + e.what());
   }
-  origins_[field.key] = source.label;
+  origins_[field.key] = source.Label();
 }
 
 void ConfigSchema::CheckKnownKeys(const YAML::Node& node, const std::string& prefix,
                                   const std::string& file) const {
   for (const auto& entry : node) {
     const std::string key = prefix + entry.first.as<std::string>();
-    const std::string where = file + ":" + Line(entry.first) + ": ";
+    const std::string where = file + ":" + std::to_string(Line(entry.first)) + ": ";
     if (Find(key)) continue;
     const bool is_section = std::any_of(fields_.begin(), fields_.end(), [&](const Field& f) {
       return f.key.compare(0, key.size() + 1, key + ".") == 0;
@@ -229,7 +229,7 @@ void ConfigSchema::Read(const YAML::Node& root, const std::string& file,
       if (!child.IsDefined()) found = false;
       else node.reset(child);
     }
-    if (found) ParseInto(field, node, {file + ":" + Line(node), base_dir});
+    if (found) ParseInto(field, node, {file, Line(node), base_dir});
   }
 }
 
@@ -247,7 +247,7 @@ void ConfigSchema::Override(const std::string& assignment, const std::string& ba
   } catch (const YAML::Exception& e) {
     throw ConfigError("--set " + key + ": not a YAML value: " + e.msg);
   }
-  ParseInto(*field, value, {"--set", base_dir});
+  ParseInto(*field, value, {"", 0, base_dir});
 }
 
 std::string ConfigSchema::ToYaml() const {

@@ -26,8 +26,22 @@ class ConfigError : public std::runtime_error {
 
 // Where a value came from, for error messages: "scenarios/x.yaml:12" or "--set".
 struct Source {
-  std::string label;
+  std::string file;      // empty for a --set override
+  int line = 0;          // 1-based
   std::string base_dir;  // relative paths are resolved against it
+
+  std::string Label() const { return file.empty() ? "--set" : file + ":" + std::to_string(line); }
+  Source AtLine(int other_line) const { return {file, other_line, base_dir}; }
+};
+
+// A problem with one element of a list value, at that element's own line.
+class ElementError : public std::runtime_error {
+ public:
+  ElementError(const std::string& what, int line) : std::runtime_error(what), line_(line) {}
+  int line() const { return line_; }
+
+ private:
+  int line_;
 };
 
 // Dotted key (or "key[i]" for a list element) -> "file:line" or "--set".

@@ -1,1 +1,26 @@
-# Catch2 tests, added with the code they test.
+# Catch2 tests, one file per concept, run by ctest. They need the nodlab binary for end-to-end
+# checks of the command line.
+find_package(Catch2 2 REQUIRED)
+include(CTest)
+include(Catch)
+
+add_executable(nodlab_tests
+  test_support.cc
+  config_schema_test.cc
+  contact_culler_test.cc
+  flight_test.cc
+  rotor_mixer_test.cc
+  run_cli_test.cc
+  servo_motor_test.cc
+  trajectory_test.cc
+  vehicle_test.cc
+  world_model_test.cc
+)
+nodlab_target_options(nodlab_tests)
+target_compile_definitions(nodlab_tests PRIVATE
+  NODLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  NODLAB_BINARY="$<TARGET_FILE:nodlab>")
+target_link_libraries(nodlab_tests PRIVATE nodlab_cli_lib nodlab_scenario nodlab_sim
+                      nodlab_metrics Catch2::Catch2WithMain)
+add_dependencies(nodlab_tests nodlab)
+catch_discover_tests(nodlab_tests)
