@@ -27,7 +27,10 @@ void AddRun(CLI::App& app, nodlab::cli::RunOptions& run, int& result) {
   cmd->add_option("--turn-rate", run.turn_rate_radps, "override mission.turn_rate_radps [rad/s]");
   cmd->add_option("--set", run.overrides,
                   "override any scenario key by its dotted path, KEY=VALUE (repeatable); "
-                  "`nodlab keys` lists them");
+                  "`nodlab keys` lists them")
+      ->type_size(1)
+      ->allow_extra_args(false)
+      ->take_all();
   cmd->callback([&] { result = nodlab::cli::RunScenario(run); });
 }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -40,6 +42,17 @@ double ParseNumber(const YAML::Node& node, double min, double max) {
   return value;
 }
 
+// The shortest decimal text that reads back to exactly the same double, so scenario.yaml both
+// repeats a run bit for bit and reads as a person wrote it ("0.3", not "0.29999999999999999").
+YAML::Node ExactNumber(double v) {
+  char text[32];
+  for (int precision = 15; precision <= 17; ++precision) {
+    std::snprintf(text, sizeof(text), "%.*g", precision, v);
+    if (std::strtod(text, nullptr) == v) break;
+  }
+  return YAML::Node(std::string(text));
+}
+
 template <int N>
 Eigen::Matrix<double, N, 1> ParsePoint(const YAML::Node& node, double min, double max) {
   if (!node.IsSequence() || node.size() != N) {
@@ -54,7 +67,7 @@ Eigen::Matrix<double, N, 1> ParsePoint(const YAML::Node& node, double min, doubl
 template <typename Vector>
 YAML::Node FlowList(const Vector& v) {
   YAML::Node node(YAML::NodeType::Sequence);
-  for (int i = 0; i < v.size(); ++i) node.push_back(v(i));
+  for (int i = 0; i < v.size(); ++i) node.push_back(ExactNumber(v(i)));
   node.SetStyle(YAML::EmitterStyle::Flow);
   return node;
 }
@@ -90,7 +103,7 @@ void ConfigSchema::Number(const std::string& key, double* value, double min, dou
                           const std::string& doc) {
   Add({key, "number", RangeText(min, max), doc,
        [=](const YAML::Node& n, const Source&, Origins*) { *value = ParseNumber(n, min, max); },
-       [=](YAML::Node& n) { n = *value; }});
+       [=](YAML::Node& n) { n = ExactNumber(*value); }});
 }
 
 void ConfigSchema::Integer(const std::string& key, uint64_t* value, uint64_t min, uint64_t max,
@@ -263,7 +276,6 @@ std::string ConfigSchema::ToYaml() const {
     field.emit(leaf);
   }
   YAML::Emitter out;
-  out.SetDoublePrecision(17);
   out << root;
   return std::string(out.c_str()) + "\n";
 }
