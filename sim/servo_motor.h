@@ -16,6 +16,9 @@ struct ServoMotorConfig {
   // Position error at which the servo's loop applies full voltage [rad] (a compliance slope of
   // about 3 degrees, the AX series' default of 32 steps).
   double full_voltage_error_rad = 0.05;
+  // Coulomb friction of the gear train [N m]. Modelled here rather than as MuJoCo frictionloss,
+  // which would add a constraint to solve at every step and cost a third of the step time.
+  double gear_friction_nm = 0.002;
 };
 
 class ServoMotor {

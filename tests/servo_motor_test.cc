@@ -14,11 +14,18 @@
 using namespace nodlab;
 
 TEST_CASE("the servo's torque follows the DC motor line of the datasheet") {
-  const sim::ServoMotor servo{sim::ServoMotorConfig{}};
+  sim::ServoMotorConfig frictionless;
+  frictionless.gear_friction_nm = 0.0;
+  const sim::ServoMotor servo{frictionless};
   const double w0 = 97.0 * 2.0 * M_PI / 60.0;
   CHECK(servo.Torque(1.0, 0.0, 0.0) == Approx(1.8));      // stall
   CHECK(servo.Torque(1.0, 0.0, w0) == Approx(0.0).margin(1e-12));  // no-load speed
   CHECK(servo.Torque(1.0, 0.0, w0 / 2) == Approx(0.9));
+  // Gear friction opposes motion: at speed it takes its full value off the motor torque.
+  const sim::ServoMotor with_friction{sim::ServoMotorConfig{}};
+  CHECK(with_friction.Torque(1.0, 0.0, w0 / 2) == Approx(0.9 - 0.002));
+  CHECK(with_friction.Torque(-1.0, 0.0, -w0 / 2) == Approx(-0.9 + 0.002));
+  CHECK(with_friction.Torque(0.0, 0.0, 0.0) == 0.0);
   CHECK(servo.Torque(-1.0, 0.0, 0.0) == Approx(-1.8));
   CHECK(servo.Torque(0.3, 0.3, 0.0) == Approx(0.0).margin(1e-12));
   CHECK(servo.Torque(0.025, 0.0, 0.0) == Approx(0.9));  // half the full-voltage error

@@ -92,8 +92,10 @@
 
       <!-- The nodding LiDAR: the hinge is the AX-18A's output shaft. -->
       <body name="uav_lidar" pos="0.28 0 -0.02">
+        <!-- Gear friction is in the simulator's servo model; armature: the motor's rotor seen
+             through the 254:1 gear. -->
         <joint name="uav_servo" type="hinge" axis="0 1 0" range="-2.618 2.618" limited="true"
-               damping="0.0005" frictionloss="0.002" armature="0.002"/>
+               damping="0.0005" armature="0.002"/>
         <geom name="uav_lidar_body" type="box" size="0.030 0.030 0.0435" mass="0.210" rgba="0.95 0.55 0.1 1"/>
         <geom name="uav_lidar_bracket" contype="0" conaffinity="0" type="box" size="0.034 0.036 0.004" pos="0 0 -0.0475" mass="0.040" rgba="0.7 0.7 0.75 1"/>
         <!-- Optical centre on the nod axis: the scan plane is this site's x-y plane. -->
