@@ -27,14 +27,12 @@ const char* FlightStatusName(FlightStatus status) {
 Simulation::Simulation(const WorldModel& world, const FlightSetup& setup)
     : setup_(setup),
       model_(mj_copyModel(nullptr, world.model()), mj_deleteModel),
-      data_(nullptr, mj_deleteData),
+      data_(mj_makeData(model_.get()), mj_deleteData),
+      vehicle_(FindVehicle(model_.get())),
       timestep_s_(setup.sim.timestep_s),
-      controller_(setup.controller, RigidBodyParams{}),
+      controller_(setup.controller, vehicle_.rigid_body),
       servo_(setup.servo) {
   model_->opt.timestep = timestep_s_;
-  data_.reset(mj_makeData(model_.get()));
-  vehicle_ = FindVehicle(model_.get());
-  controller_ = FlightController(setup.controller, vehicle_.rigid_body);
   mixer_ = std::make_unique<RotorMixer>(vehicle_.rotors, vehicle_.max_rotor_thrust_n);
 
   // Probe the world with the vehicle parked far below it, so rays see only the world.

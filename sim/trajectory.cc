@@ -52,6 +52,7 @@ Trajectory::Trajectory(const MissionConfig& mission, const Eigen::Vector3d& rest
   const Eigen::Vector3d touchdown =
       rest_position_m - Eigen::Vector3d(0.0, 0.0, kTouchdownOvershoot_m);
   AddMove(FlightPhase::kDescend, touchdown, mission.land_speed_mps, mission.accel_mps2);
+  // The route ends where the vehicle comes to rest; the overshoot below it is only a reference.
   route_m_.back() = rest_position_m;
 }
 
