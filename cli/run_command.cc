@@ -110,8 +110,8 @@ int RunScenario(const RunOptions& options) {
   const std::string path =
       options.scenario_path.empty() ? scenario::DefaultScenarioPath() : options.scenario_path;
   PreparedRun run = PrepareRun(path, CollectOverrides(options));
-  const fs::path out =
-      options.out_dir.empty() ? fs::path("runs") / fs::path(path).stem() : fs::path(options.out_dir);
+  const fs::path out = options.out_dir.empty() ? fs::path("runs") / fs::path(path).stem()
+                                               : fs::path(options.out_dir);
   fs::create_directories(out);
   WriteText(out / "scenario.yaml", scenario::ScenarioToYaml(run.scenario));
 
@@ -147,8 +147,8 @@ int RunScenario(const RunOptions& options) {
               st.max_tracking_error_m, st.landing_error_m);
   std::printf("  wrote %s/{scenario.yaml,ground_truth.tum,flight.json}\n", out.string().c_str());
   if (sim.status() != sim::FlightStatus::kLanded) {
-    std::fprintf(stderr, "nodlab run: %s; kept what was recorded in %s\n",
-                 FailureLine(sim).c_str(), out.string().c_str());
+    std::fprintf(stderr, "nodlab run: %s; kept what was recorded in %s\n", FailureLine(sim).c_str(),
+                 out.string().c_str());
     return kExitRunFailed;
   }
   return kExitOk;

@@ -8,8 +8,8 @@
 namespace nodlab::cli {
 
 struct RunOptions {
-  std::string scenario_path;           // empty: scenarios/indoor_loop.yaml
-  std::string out_dir;                 // empty: runs/<scenario name>
+  std::string scenario_path;  // empty: scenarios/indoor_loop.yaml
+  std::string out_dir;        // empty: runs/<scenario name>
   std::optional<uint64_t> seed;
   std::optional<double> speed_mps;
   std::optional<double> turn_rate_radps;

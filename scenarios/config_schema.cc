@@ -142,7 +142,8 @@ void ConfigSchema::Choice(const std::string& key, std::string* value,
   for (const std::string& c : choices) joined += (joined.empty() ? "" : "|") + c;
   Add({key, "choice", joined, doc,
        [=](const YAML::Node& n, const Source&, Origins*) {
-         if (!n.IsScalar() || std::find(choices.begin(), choices.end(), n.Scalar()) == choices.end()) {
+         if (!n.IsScalar() ||
+             std::find(choices.begin(), choices.end(), n.Scalar()) == choices.end()) {
            throw ConfigError("expected one of " + joined + ", got " + Text(n));
          }
          *value = n.Scalar();
@@ -153,7 +154,8 @@ void ConfigSchema::Choice(const std::string& key, std::string* value,
 void ConfigSchema::File(const std::string& key, std::string* value, const std::string& doc) {
   Add({key, "path", "existing file", doc,
        [=](const YAML::Node& n, const Source& source, Origins*) {
-         if (!n.IsScalar() || n.Scalar().empty()) throw ConfigError("expected a file path, got " + Text(n));
+         if (!n.IsScalar() || n.Scalar().empty())
+           throw ConfigError("expected a file path, got " + Text(n));
          const fs::path path = (fs::path(source.base_dir) / n.Scalar()).lexically_normal();
          if (!fs::is_regular_file(path)) throw ConfigError("no such file '" + path.string() + "'");
          *value = path.string();
@@ -168,8 +170,8 @@ void ConfigSchema::Point2(const std::string& key, Eigen::Vector2d* value, double
        [=](YAML::Node& n) { n = FlowList(*value); }});
 }
 
-void ConfigSchema::Points3(const std::string& key, std::vector<Eigen::Vector3d>* value,
-                           double min, double max, const std::string& doc) {
+void ConfigSchema::Points3(const std::string& key, std::vector<Eigen::Vector3d>* value, double min,
+                           double max, const std::string& doc) {
   Add({key, "[[x, y, z], ...]", RangeText(min, max), doc,
        [=](const YAML::Node& n, const Source& source, Origins* origins) {
          if (!n.IsSequence()) throw ConfigError("expected a list of [x, y, z], got " + Text(n));
@@ -213,7 +215,8 @@ void ConfigSchema::CheckKnownKeys(const YAML::Node& node, const std::string& pre
       return f.key.compare(0, key.size() + 1, key + ".") == 0;
     });
     if (is_section) {
-      if (!entry.second.IsMap()) throw ConfigError(where + key + ": expected a section of keys, got " + Text(entry.second));
+      if (!entry.second.IsMap())
+        throw ConfigError(where + key + ": expected a section of keys, got " + Text(entry.second));
       CheckKnownKeys(entry.second, key + ".", file);
       continue;
     }
@@ -239,8 +242,10 @@ void ConfigSchema::Read(const YAML::Node& root, const std::string& file,
     bool found = true;
     while (found && std::getline(parts, part, '.')) {
       const YAML::Node child = node[part];
-      if (!child.IsDefined()) found = false;
-      else node.reset(child);
+      if (!child.IsDefined())
+        found = false;
+      else
+        node.reset(child);
     }
     if (found) ParseInto(field, node, {file, Line(node), base_dir});
   }

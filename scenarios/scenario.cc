@@ -85,8 +85,8 @@ void Validate(const Scenario& s) {
   Require(per_sample >= 1.0 - 1e-9 && std::abs(per_sample - std::round(per_sample)) < 1e-6, s,
           "output.ground_truth_rate_hz", "must divide the physics rate 1/sim.timestep_s");
   const double nod_speed = (nod.max_rad - nod.min_rad) * nod.sweep_rate_hz;
-  Require(!nod.enabled || nod_speed < s.flight.servo.no_load_speed_radps, s,
-          "servo.sweep_rate_hz", "asks for a nod faster than the AX-18A's 97 rpm no-load speed");
+  Require(!nod.enabled || nod_speed < s.flight.servo.no_load_speed_radps, s, "servo.sweep_rate_hz",
+          "asks for a nod faster than the AX-18A's 97 rpm no-load speed");
 }
 
 }  // namespace

@@ -4,8 +4,8 @@
 #include <optional>
 #include <string>
 
-#include <Eigen/Core>
 #include <mujoco/mujoco.h>
+#include <Eigen/Core>
 
 #include "sim/vehicle.h"
 
@@ -18,10 +18,10 @@ struct Contact {
 };
 
 struct LandingSpot {
-  int geom_id = -1;              // the surface under the take-off point
+  int geom_id = -1;  // the surface under the take-off point
   Eigen::Vector2d xy_m = Eigen::Vector2d::Zero();
-  double radius_m = 0.5;         // contacts with that surface within this radius are allowed
-  double z_m = 0.0;              // surface height
+  double radius_m = 0.5;  // contacts with that surface within this radius are allowed
+  double z_m = 0.0;       // surface height
 };
 
 class CollisionMonitor {

@@ -14,11 +14,16 @@ Eigen::Vector3d LocalHalfExtents(const mjModel* m, int g) {
   const mjtNum* s = m->geom_size + 3 * g;
   switch (m->geom_type[g]) {
     case mjGEOM_BOX:
-    case mjGEOM_ELLIPSOID: return {s[0], s[1], s[2]};
-    case mjGEOM_SPHERE: return Eigen::Vector3d::Constant(s[0]);
-    case mjGEOM_CAPSULE: return {s[0], s[0], s[0] + s[1]};
-    case mjGEOM_CYLINDER: return {s[0], s[0], s[1]};
-    default: return Eigen::Vector3d::Constant(m->geom_rbound[g]);  // meshes, height fields
+    case mjGEOM_ELLIPSOID:
+      return {s[0], s[1], s[2]};
+    case mjGEOM_SPHERE:
+      return Eigen::Vector3d::Constant(s[0]);
+    case mjGEOM_CAPSULE:
+      return {s[0], s[0], s[0] + s[1]};
+    case mjGEOM_CYLINDER:
+      return {s[0], s[0], s[1]};
+    default:
+      return Eigen::Vector3d::Constant(m->geom_rbound[g]);  // meshes, height fields
   }
 }
 
@@ -33,17 +38,18 @@ ContactCuller::ContactCuller(const mjModel* m, const mjData* d, const VehicleLay
     const Eigen::Vector3d center(d->geom_xpos + 3 * g);
     if (vehicle.IsVehicleGeom(m, g)) {
       // Chain of body offsets up to the airframe: a bound whatever the joint angles.
-      double reach = (center - Eigen::Vector3d(d->xpos + 3 * m->geom_bodyid[g])).norm() +
-                     m->geom_rbound[g];
+      double reach =
+          (center - Eigen::Vector3d(d->xpos + 3 * m->geom_bodyid[g])).norm() + m->geom_rbound[g];
       for (int b = m->geom_bodyid[g]; b != vehicle.body_id; b = m->body_parentid[b]) {
-        reach += (Eigen::Vector3d(d->xpos + 3 * b) -
-                  Eigen::Vector3d(d->xpos + 3 * m->body_parentid[b])).norm();
+        reach +=
+            (Eigen::Vector3d(d->xpos + 3 * b) - Eigen::Vector3d(d->xpos + 3 * m->body_parentid[b]))
+                .norm();
       }
       reach_m_ = std::max(reach_m_, reach);
       continue;
     }
-    WorldGeom w{g, m->geom_contype[g], m->geom_conaffinity[g], m->geom_type[g] == mjGEOM_PLANE,
-                {}, {}, {}};
+    WorldGeom w{
+        g, m->geom_contype[g], m->geom_conaffinity[g], m->geom_type[g] == mjGEOM_PLANE, {}, {}, {}};
     const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->geom_xmat + 9 * g);
     if (w.is_plane) {
       w.normal = R.col(2);

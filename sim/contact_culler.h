@@ -8,9 +8,9 @@
 
 #include <vector>
 
+#include <mujoco/mujoco.h>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <mujoco/mujoco.h>
 
 #include "sim/vehicle.h"
 

@@ -29,8 +29,8 @@ Eigen::Vector3d FlightController::DesiredAcceleration(const Reference& ref,
   position_error_integral_ =
       position_error_integral_.cwiseMax(-kMaxIntegral_ms).cwiseMin(kMaxIntegral_ms);
 
-  Eigen::Vector3d acc = -kp * e_p - kd * e_v -
-                        config_.position_integral_gain * position_error_integral_ + ref.a_mps2;
+  Eigen::Vector3d acc =
+      -kp * e_p - kd * e_v - config_.position_integral_gain * position_error_integral_ + ref.a_mps2;
   acc.z() += body_.gravity_mps2;
   // Keep some upward thrust and bound the tilt: altitude has priority over horizontal tracking.
   acc.z() = std::max(acc.z(), 0.3 * body_.gravity_mps2);

@@ -39,7 +39,7 @@ struct VehicleState {
 };
 
 struct Wrench {
-  double thrust_n = 0.0;                                // along body +z
+  double thrust_n = 0.0;  // along body +z
   Eigen::Vector3d torque_body_nm = Eigen::Vector3d::Zero();
 };
 
@@ -51,8 +51,7 @@ class FlightController {
   void Reset() { position_error_integral_.setZero(); }
 
  private:
-  Eigen::Vector3d DesiredAcceleration(const Reference& ref, const VehicleState& state,
-                                      double dt_s);
+  Eigen::Vector3d DesiredAcceleration(const Reference& ref, const VehicleState& state, double dt_s);
 
   ControllerConfig config_;
   RigidBodyParams body_;

@@ -20,16 +20,17 @@ RotorMixer::RotorMixer(const std::array<RotorGeometry, 4>& rotors, double max_th
 }
 
 std::array<double, 4> RotorMixer::Allocate(const Wrench& wrench) const {
-  const Eigen::Vector4d without_yaw = wrench_from_thrust_inverse_ *
+  const Eigen::Vector4d without_yaw =
+      wrench_from_thrust_inverse_ *
       Eigen::Vector4d(wrench.thrust_n, wrench.torque_body_nm.x(), wrench.torque_body_nm.y(), 0.0);
-  const Eigen::Vector4d yaw_only =
-      wrench_from_thrust_inverse_.col(3) * wrench.torque_body_nm.z();
+  const Eigen::Vector4d yaw_only = wrench_from_thrust_inverse_.col(3) * wrench.torque_body_nm.z();
   // Largest share of the yaw torque that keeps every rotor within [0, max].
   double yaw_share = 1.0;
   for (int i = 0; i < 4; ++i) {
     const double t = without_yaw(i) + yaw_only(i);
     if (yaw_only(i) > 0.0 && t > max_thrust_n_) {
-      yaw_share = std::min(yaw_share, std::max(0.0, (max_thrust_n_ - without_yaw(i)) / yaw_only(i)));
+      yaw_share =
+          std::min(yaw_share, std::max(0.0, (max_thrust_n_ - without_yaw(i)) / yaw_only(i)));
     } else if (yaw_only(i) < 0.0 && t < 0.0) {
       yaw_share = std::min(yaw_share, std::max(0.0, -without_yaw(i) / yaw_only(i)));
     }

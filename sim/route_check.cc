@@ -33,8 +33,7 @@ std::vector<Eigen::Vector3d> OutlineOffsets(const Eigen::Vector3d& dir,
   std::vector<Eigen::Vector3d> offsets = {Eigen::Vector3d::Zero()};
   const Eigen::Vector2d horizontal = dir.head<2>();
   if (horizontal.norm() > 0.2) {
-    const Eigen::Vector3d side =
-        Eigen::Vector3d(-horizontal.y(), horizontal.x(), 0.0).normalized();
+    const Eigen::Vector3d side = Eigen::Vector3d(-horizontal.y(), horizontal.x(), 0.0).normalized();
     offsets.push_back(side * envelope.half_width_m);
     offsets.push_back(-side * envelope.half_width_m);
     offsets.push_back(Eigen::Vector3d(0.0, 0.0, envelope.above_m));
@@ -52,8 +51,8 @@ std::vector<Eigen::Vector3d> OutlineOffsets(const Eigen::Vector3d& dir,
 
 LandingSpot FindLandingSpot(const mjModel* m, const mjData* d, const Eigen::Vector2d& xy_m,
                             double probe_height_m) {
-  const Hit hit = CastRay(m, d, Eigen::Vector3d(xy_m.x(), xy_m.y(), probe_height_m),
-                          -Eigen::Vector3d::UnitZ());
+  const Hit hit =
+      CastRay(m, d, Eigen::Vector3d(xy_m.x(), xy_m.y(), probe_height_m), -Eigen::Vector3d::UnitZ());
   if (hit.geom_id < 0) {
     std::ostringstream out;
     out << "no surface under the take-off spot (" << xy_m.x() << ", " << xy_m.y() << ")";
@@ -81,8 +80,8 @@ void CheckRoute(const mjModel* m, const mjData* d, const std::vector<Eigen::Vect
       int waypoint = -1;
       if (leg >= 1 && static_cast<int>(leg) <= waypoint_count) waypoint = static_cast<int>(leg) - 1;
       if (static_cast<int>(leg) == waypoint_count + 1) waypoint = waypoint_count - 1;
-      throw RouteError("the leg from " + Format(route_m[leg]) + " to " +
-                           Format(route_m[leg + 1]) + " runs into '" + GeomName(m, hit.geom_id) + "' at " +
+      throw RouteError("the leg from " + Format(route_m[leg]) + " to " + Format(route_m[leg + 1]) +
+                           " runs into '" + GeomName(m, hit.geom_id) + "' at " +
                            Format(route_m[leg] + offset + hit.distance_m * dir),
                        waypoint);
     }

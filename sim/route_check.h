@@ -7,8 +7,8 @@
 
 #include <vector>
 
-#include <Eigen/Core>
 #include <mujoco/mujoco.h>
+#include <Eigen/Core>
 
 #include "sim/collision_monitor.h"
 #include "sim/sim_error.h"

@@ -12,8 +12,8 @@ double ServoMotor::Torque(double goal_rad, double angle_rad, double rate_radps) 
   const double voltage_fraction =
       std::clamp((goal_rad - angle_rad) / config_.full_voltage_error_rad, -1.0, 1.0);
   // DC motor: torque = stall torque * (applied voltage - back EMF), both as fractions of 12 V.
-  const double motor = config_.stall_torque_nm *
-                       (voltage_fraction - rate_radps / config_.no_load_speed_radps);
+  const double motor =
+      config_.stall_torque_nm * (voltage_fraction - rate_radps / config_.no_load_speed_radps);
   // Friction smoothed over +-0.01 rad/s so the shaft settles instead of chattering at rest.
   return motor - config_.gear_friction_nm * std::tanh(rate_radps / kFrictionSmoothing_radps);
 }

@@ -34,7 +34,8 @@ class ServoMotor {
 };
 
 // The nodding pattern: the goal angle sweeps back and forth between the limits at constant rate
-// (the AX-18A's moving-speed register), starting level (or at the nearest limit) and rising. One sweep is one half-nod.
+// (the AX-18A's moving-speed register), starting level (or at the nearest limit) and rising. One
+// sweep is one half-nod.
 struct NodConfig {
   // Whether the servo nods; when false it holds the LiDAR level.
   bool enabled = true;

@@ -16,10 +16,14 @@ Eigen::Quaterniond YawQuaternion(double yaw_rad) {
 
 const char* FlightStatusName(FlightStatus status) {
   switch (status) {
-    case FlightStatus::kFlying: return "flying";
-    case FlightStatus::kLanded: return "landed";
-    case FlightStatus::kCrashed: return "crashed";
-    case FlightStatus::kTimedOut: return "timed out";
+    case FlightStatus::kFlying:
+      return "flying";
+    case FlightStatus::kLanded:
+      return "landed";
+    case FlightStatus::kCrashed:
+      return "crashed";
+    case FlightStatus::kTimedOut:
+      return "timed out";
   }
   return "?";
 }
@@ -87,8 +91,8 @@ void Simulation::ApplyControls(const Reference& ref, const VehicleState& state) 
     d->ctrl[vehicle_.rotor_actuator_ids[i]] = touchdown_step_ ? 0.0 : thrust[i];
   }
   const double goal = NodGoal(setup_.nod, time_s());
-  d->ctrl[vehicle_.servo_actuator_id] = servo_.Torque(
-      goal, d->qpos[vehicle_.servo_qpos_adr], d->qvel[vehicle_.servo_qvel_adr]);
+  d->ctrl[vehicle_.servo_actuator_id] =
+      servo_.Torque(goal, d->qpos[vehicle_.servo_qpos_adr], d->qvel[vehicle_.servo_qvel_adr]);
 }
 
 void Simulation::UpdateStats(const Reference& ref, const VehicleState& state) {

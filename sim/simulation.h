@@ -6,9 +6,9 @@
 #include <memory>
 #include <optional>
 
+#include <mujoco/mujoco.h>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <mujoco/mujoco.h>
 
 #include "sim/collision_monitor.h"
 #include "sim/contact_culler.h"
@@ -49,10 +49,10 @@ enum class FlightStatus { kFlying, kLanded, kCrashed, kTimedOut };
 // What the vehicle actually did, from the simulated truth.
 struct FlightStats {
   double path_length_m = 0.0;
-  double max_speed_mps = 0.0;        // horizontal
-  double max_turn_rate_radps = 0.0;  // about world z
-  double max_tracking_error_m = 0.0; // while airborne
-  double landing_error_m = 0.0;      // horizontal distance from the take-off point at the end
+  double max_speed_mps = 0.0;         // horizontal
+  double max_turn_rate_radps = 0.0;   // about world z
+  double max_tracking_error_m = 0.0;  // while airborne
+  double landing_error_m = 0.0;       // horizontal distance from the take-off point at the end
 };
 
 struct BodyPose {

@@ -11,11 +11,16 @@ constexpr double kMinLegForTurn_m = 0.05;
 
 const char* FlightPhaseName(FlightPhase phase) {
   switch (phase) {
-    case FlightPhase::kClimb: return "climb";
-    case FlightPhase::kHover: return "hover";
-    case FlightPhase::kTurn: return "turn";
-    case FlightPhase::kCruise: return "cruise";
-    case FlightPhase::kDescend: return "descend";
+    case FlightPhase::kClimb:
+      return "climb";
+    case FlightPhase::kHover:
+      return "hover";
+    case FlightPhase::kTurn:
+      return "turn";
+    case FlightPhase::kCruise:
+      return "cruise";
+    case FlightPhase::kDescend:
+      return "descend";
   }
   return "?";
 }
@@ -59,8 +64,8 @@ Trajectory::Trajectory(const MissionConfig& mission, const Eigen::Vector3d& rest
 void Trajectory::AddMove(FlightPhase phase, const Eigen::Vector3d& to_m, double rate,
                          double accel) {
   TrapezoidProfile profile((to_m - p_end_m_).norm(), rate, accel);
-  segments_.push_back(
-      {phase, duration_s_, profile.duration_s(), p_end_m_, to_m, yaw_end_rad_, yaw_end_rad_, profile});
+  segments_.push_back({phase, duration_s_, profile.duration_s(), p_end_m_, to_m, yaw_end_rad_,
+                       yaw_end_rad_, profile});
   duration_s_ += profile.duration_s();
   p_end_m_ = to_m;
   route_m_.push_back(to_m);

@@ -22,16 +22,23 @@ double LowestPointZ(const mjModel* m, const mjData* d, int g) {
   const Eigen::Vector3d axis_z(std::abs(R[6]), std::abs(R[7]), std::abs(R[8]));
   double depth = m->geom_rbound[g];
   switch (m->geom_type[g]) {
-    case mjGEOM_SPHERE: depth = s[0]; break;
-    case mjGEOM_CAPSULE: depth = s[0] + axis_z.z() * s[1]; break;
+    case mjGEOM_SPHERE:
+      depth = s[0];
+      break;
+    case mjGEOM_CAPSULE:
+      depth = s[0] + axis_z.z() * s[1];
+      break;
     case mjGEOM_CYLINDER:
       depth = axis_z.z() * s[1] + s[0] * std::sqrt(std::max(0.0, 1.0 - axis_z.z() * axis_z.z()));
       break;
-    case mjGEOM_BOX: depth = axis_z.dot(Eigen::Vector3d(s[0], s[1], s[2])); break;
+    case mjGEOM_BOX:
+      depth = axis_z.dot(Eigen::Vector3d(s[0], s[1], s[2]));
+      break;
     case mjGEOM_ELLIPSOID:
       depth = Eigen::Vector3d(R[6] * s[0], R[7] * s[1], R[8] * s[2]).norm();
       break;
-    default: break;
+    default:
+      break;
   }
   return d->geom_xpos[3 * g + 2] - depth;
 }
@@ -75,8 +82,9 @@ VehicleLayout FindVehicle(const mjModel* m) {
     const Eigen::Map<const RowMajor3> R(d->ximat + 9 * b);
     const Eigen::Vector3d principal(m->body_inertia + 3 * b);
     const Eigen::Vector3d r = Eigen::Vector3d(d->xipos + 3 * b) - com;
-    inertia += R * principal.asDiagonal() * R.transpose() +
-               m->body_mass[b] * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
+    inertia +=
+        R * principal.asDiagonal() * R.transpose() +
+        m->body_mass[b] * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
   }
   v.rigid_body.inertia_kgm2 = inertia;
 

@@ -13,12 +13,12 @@
 namespace nodlab::sim {
 
 struct VehicleLayout {
-  int body_id = -1;          // the free-flying airframe, `uav`
-  int root_qpos_adr = -1;    // free joint: position (3) then quaternion w x y z (4)
-  int root_qvel_adr = -1;    // free joint: world linear velocity (3) then body angular velocity (3)
-  int imu_site_id = -1;      // `uav_imu`, the body origin
-  int lidar_site_id = -1;    // `uav_lidar_optical`
-  int servo_qpos_adr = -1;   // hinge `uav_servo`
+  int body_id = -1;         // the free-flying airframe, `uav`
+  int root_qpos_adr = -1;   // free joint: position (3) then quaternion w x y z (4)
+  int root_qvel_adr = -1;   // free joint: world linear velocity (3) then body angular velocity (3)
+  int imu_site_id = -1;     // `uav_imu`, the body origin
+  int lidar_site_id = -1;   // `uav_lidar_optical`
+  int servo_qpos_adr = -1;  // hinge `uav_servo`
   int servo_qvel_adr = -1;
   int servo_actuator_id = -1;
   std::array<int, 4> rotor_actuator_ids{};  // fl, fr, rl, rr

@@ -68,7 +68,8 @@ std::string TakeOverCompiler(XMLElement* root, const fs::path& world_dir, bool* 
        c = c->NextSiblingElement("compiler")) {
     if (const char* dir = c->Attribute("meshdir")) mesh_dir = world_dir / dir;
     if (const char* angle = c->Attribute("angle")) *degrees = std::string(angle) != "radian";
-    for (const char* attr : {"meshdir", "texturedir", "angle", "assetdir"}) c->DeleteAttribute(attr);
+    for (const char* attr : {"meshdir", "texturedir", "angle", "assetdir"})
+      c->DeleteAttribute(attr);
   }
   return mesh_dir.lexically_normal().string();
 }
@@ -102,7 +103,8 @@ class ScratchDir {
 };
 
 void ParseFile(const std::string& path, const char* what, XMLDocument* doc) {
-  if (!fs::is_regular_file(path)) throw SimError(std::string(what) + " '" + path + "': no such file");
+  if (!fs::is_regular_file(path))
+    throw SimError(std::string(what) + " '" + path + "': no such file");
   if (doc->LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) {
     throw SimError(path + ":" + std::to_string(doc->ErrorLineNum()) + ": " + doc->ErrorStr());
   }

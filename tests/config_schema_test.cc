@@ -20,9 +20,10 @@ std::string WriteScenario(const test::TempDir& dir, const std::string& body) {
 
 TEST_CASE("a scenario file sets the keys it names and leaves the documented defaults") {
   test::TempDir dir;
-  const std::string path = WriteScenario(
-      dir, "environment: outdoor\nseed: 42\nmission:\n  speed_mps: 2.5\n"
-           "  waypoints_m:\n    - [1, 2, 1.5]\n    - [-1, 0, 1]\n");
+  const std::string path =
+      WriteScenario(dir,
+                    "environment: outdoor\nseed: 42\nmission:\n  speed_mps: 2.5\n"
+                    "  waypoints_m:\n    - [1, 2, 1.5]\n    - [-1, 0, 1]\n");
   const scenario::Scenario s = scenario::LoadScenario(path, {});
   CHECK(s.environment == "outdoor");
   CHECK(s.seed == 42);

@@ -54,9 +54,9 @@ TEST_CASE("culling far geoms leaves MuJoCo's contacts unchanged") {
     while (v.IsVehicleGeom(full.get(), g));
     Eigen::Vector3d p(d_culled->geom_xpos + 3 * g);
     p += Eigen::Vector3d(unit(rng), unit(rng), unit(rng)) * 1.5;
-    const Eigen::Quaterniond q = Eigen::Quaterniond(Eigen::Vector4d(unit(rng), unit(rng),
-                                                                    unit(rng), unit(rng)))
-                                     .normalized();
+    const Eigen::Quaterniond q =
+        Eigen::Quaterniond(Eigen::Vector4d(unit(rng), unit(rng), unit(rng), unit(rng)))
+            .normalized();
     for (mjData* d : {d_full.get(), d_culled.get()}) {
       double* root = d->qpos + v.root_qpos_adr;
       root[0] = p.x(), root[1] = p.y(), root[2] = p.z();

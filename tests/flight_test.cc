@@ -52,8 +52,9 @@ TEST_CASE("touching anything but the landing spot ends the run, naming the geom"
       "room.xml", test::BoxRoomWorld(4, 3,
                                      "    <geom name=\"pole\" type=\"cylinder\" size=\"0.01 1.5\" "
                                      "pos=\"1.5 0.15 1.5\"/>\n"));
-  dir.Write("pole.yaml", "world: room.xml\nmission:\n  takeoff_xy_m: [-2, 0]\n"
-                         "  waypoints_m: [[3, 0, 1.5]]\n");
+  dir.Write("pole.yaml",
+            "world: room.xml\nmission:\n  takeoff_xy_m: [-2, 0]\n"
+            "  waypoints_m: [[3, 0, 1.5]]\n");
   cli::PreparedRun run = cli::PrepareRun(dir.File("pole.yaml"), {});
   const sim::Simulation& sim = Fly(run);
   REQUIRE(sim.status() == sim::FlightStatus::kCrashed);

@@ -37,9 +37,9 @@ TEST_CASE("the same scenario and seed give byte-identical files, and scenario.ya
 
 TEST_CASE("ground_truth.tum holds the body pose at 200 Hz in TUM format") {
   test::TempDir dir;
-  REQUIRE(test::RunNodlab({"run", test::SourcePath("scenarios/room_turn.yaml"), "--out",
-                           dir.path()})
-              .exit_code == 0);
+  REQUIRE(
+      test::RunNodlab({"run", test::SourcePath("scenarios/room_turn.yaml"), "--out", dir.path()})
+          .exit_code == 0);
   std::istringstream lines(test::ReadFile(dir.File("ground_truth.tum")));
   std::string line;
   double last_t = -1.0;
@@ -59,9 +59,10 @@ TEST_CASE("ground_truth.tum holds the body pose at 200 Hz in TUM format") {
 TEST_CASE("bad input gets one line naming file, key and line, exit code 2, nothing written") {
   test::TempDir dir;
   dir.Write("room.xml", test::BoxRoomWorld(3, 3));
-  dir.Write("bad_mesh.xml", "<mujoco><asset><mesh name=\"m\" file=\"gone.stl\"/></asset>"
-                            "<worldbody><geom name=\"floor\" type=\"plane\" size=\"5 5 .1\"/>"
-                            "<geom type=\"mesh\" mesh=\"m\"/></worldbody></mujoco>");
+  dir.Write("bad_mesh.xml",
+            "<mujoco><asset><mesh name=\"m\" file=\"gone.stl\"/></asset>"
+            "<worldbody><geom name=\"floor\" type=\"plane\" size=\"5 5 .1\"/>"
+            "<geom type=\"mesh\" mesh=\"m\"/></worldbody></mujoco>");
   struct Case {
     std::string yaml;
     std::vector<std::string> extra_args;
@@ -71,15 +72,19 @@ TEST_CASE("bad input gets one line naming file, key and line, exit code 2, nothi
   const std::vector<Case> cases = {
       {"world: room.xml\nmision: {}\n", {}, s + ":2: unknown key 'mision'"},
       {"world: room.xml\nseed: abc\n", {}, s + ":2: seed: expected a non-negative integer"},
-      {"world: room.xml\nmission:\n  turn_rate_radps: 7\n", {},
+      {"world: room.xml\nmission:\n  turn_rate_radps: 7\n",
+       {},
        s + ":3: mission.turn_rate_radps: must be in"},
       {"world: nowhere.xml\n", {}, s + ":1: world: no such file"},
       {"world: bad_mesh.xml\n", {}, s + ":1: world: world '"},
       {"world: room.xml\nmission:\n  waypoints_m:\n    - [1, 1, 1.5]\n    - [3.05, 0, 1.5]\n",
-       {}, s + ":5: mission.waypoints_m[1]: the leg from"},
-      {"world: room.xml\nmission:\n  takeoff_xy_m: [9, 9]\n", {},
+       {},
+       s + ":5: mission.waypoints_m[1]: the leg from"},
+      {"world: room.xml\nmission:\n  takeoff_xy_m: [9, 9]\n",
+       {},
        s + ":3: mission.takeoff_xy_m: no surface under the take-off spot"},
-      {"world: room.xml\n", {"--set", "mission.speed_mps=[1]"},
+      {"world: room.xml\n",
+       {"--set", "mission.speed_mps=[1]"},
        "--set: mission.speed_mps: expected a number"},
       {"world: room.xml\n", {"--speed", "-1"}, "--set: mission.speed_mps: must be in"},
       {"world: room.xml\nmission: [\n", {}, s + ":3: not valid YAML"},
@@ -99,12 +104,13 @@ TEST_CASE("bad input gets one line naming file, key and line, exit code 2, nothi
 
 TEST_CASE("a crash stops the run with the time and the geom hit, keeping what was recorded") {
   test::TempDir dir;
-  dir.Write("room.xml", test::BoxRoomWorld(
-                            4, 3,
-                            "    <geom name=\"pole\" type=\"cylinder\" size=\"0.01 1.5\" "
-                            "pos=\"1.5 0.15 1.5\"/>\n"));
-  dir.Write("s.yaml", "world: room.xml\nmission:\n  takeoff_xy_m: [-2, 0]\n"
-                      "  waypoints_m: [[3, 0, 1.5]]\n");
+  dir.Write("room.xml",
+            test::BoxRoomWorld(4, 3,
+                               "    <geom name=\"pole\" type=\"cylinder\" size=\"0.01 1.5\" "
+                               "pos=\"1.5 0.15 1.5\"/>\n"));
+  dir.Write("s.yaml",
+            "world: room.xml\nmission:\n  takeoff_xy_m: [-2, 0]\n"
+            "  waypoints_m: [[3, 0, 1.5]]\n");
   const test::CliResult r = test::RunNodlab({"run", dir.File("s.yaml"), "--out", dir.File("out")});
   CHECK(r.exit_code == 3);
   CHECK_THAT(r.err, StartsWith("nodlab run: crash at t="));

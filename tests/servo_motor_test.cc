@@ -18,7 +18,7 @@ TEST_CASE("the servo's torque follows the DC motor line of the datasheet") {
   frictionless.gear_friction_nm = 0.0;
   const sim::ServoMotor servo{frictionless};
   const double w0 = 97.0 * 2.0 * M_PI / 60.0;
-  CHECK(servo.Torque(1.0, 0.0, 0.0) == Approx(1.8));      // stall
+  CHECK(servo.Torque(1.0, 0.0, 0.0) == Approx(1.8));               // stall
   CHECK(servo.Torque(1.0, 0.0, w0) == Approx(0.0).margin(1e-12));  // no-load speed
   CHECK(servo.Torque(1.0, 0.0, w0 / 2) == Approx(0.9));
   // Gear friction opposes motion: at speed it takes its full value off the motor torque.
@@ -72,7 +72,8 @@ struct ServoRig {
       d->qpos[v.root_qpos_adr + 0] = d->qpos[v.root_qpos_adr + 1] = 0.0;
       d->qpos[v.root_qpos_adr + 2] = 1.5;
       d->qpos[v.root_qpos_adr + 3] = 1.0;
-      d->qpos[v.root_qpos_adr + 4] = d->qpos[v.root_qpos_adr + 5] = d->qpos[v.root_qpos_adr + 6] = 0;
+      d->qpos[v.root_qpos_adr + 4] = d->qpos[v.root_qpos_adr + 5] = d->qpos[v.root_qpos_adr + 6] =
+          0;
     }
   }
 };
@@ -112,8 +113,8 @@ TEST_CASE("each reversal of the nod pushes back on the airframe") {
     rig.Step(sim::NodGoal(nod, i * rig.m->opt.timestep), false);
     pitch_rate.push_back(rig.d->qvel[rig.v.root_qvel_adr + 4]);
     mj_subtreeVel(rig.m.get(), rig.d.get());
-    max_momentum = std::max(
-        max_momentum, Eigen::Vector3d(rig.d->subtree_angmom + 3 * rig.v.body_id).norm());
+    max_momentum =
+        std::max(max_momentum, Eigen::Vector3d(rig.d->subtree_angmom + 3 * rig.v.body_id).norm());
   }
   // The swinging LiDAR carries ~1e-3 N m s; Euler steps of 1 ms keep the total within 2% of it.
   CHECK(max_momentum < 2e-5);

@@ -45,7 +45,8 @@ TEST_CASE("every shipped world loads with the vehicle") {
 TEST_CASE("meshes from binary STL and OBJ load, relative to the world file") {
   test::TempDir dir;
   dir.Write("meshes/tet.stl", BinaryStlTetrahedron());
-  dir.Write("meshes/tet.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+  dir.Write("meshes/tet.obj",
+            "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
   const std::string world = dir.Write(
       "world.xml",
       "<mujoco><compiler angle=\"radian\"/><asset>"
@@ -81,16 +82,18 @@ TEST_CASE("bad worlds are refused with the file and line named") {
   test::TempDir dir;
   CHECK_THROWS_WITH(sim::WorldModel::Load(dir.File("nope.xml"), kVehicle),
                     Contains("nope.xml") && Contains("no such file"));
-  const std::string moving = dir.Write(
-      "moving.xml", "<mujoco>\n<worldbody>\n<body>\n<joint type=\"hinge\"/>\n"
-                    "<geom type=\"box\" size=\"1 1 1\"/></body></worldbody></mujoco>\n");
+  const std::string moving =
+      dir.Write("moving.xml",
+                "<mujoco>\n<worldbody>\n<body>\n<joint type=\"hinge\"/>\n"
+                "<geom type=\"box\" size=\"1 1 1\"/></body></worldbody></mujoco>\n");
   CHECK_THROWS_WITH(sim::WorldModel::Load(moving, kVehicle),
                     Contains("moving.xml:4") && Contains("<joint> is not allowed"));
   const std::string broken = dir.Write("broken.xml", "<mujoco>\n<worldbody>\n<geom>\n</mujoco>\n");
   CHECK_THROWS_WITH(sim::WorldModel::Load(broken, kVehicle), Contains("broken.xml:"));
-  const std::string missing_mesh = dir.Write(
-      "missing_mesh.xml", "<mujoco><asset><mesh name=\"m\" file=\"gone.stl\"/></asset>"
-                          "<worldbody><geom type=\"mesh\" mesh=\"m\"/></worldbody></mujoco>");
+  const std::string missing_mesh =
+      dir.Write("missing_mesh.xml",
+                "<mujoco><asset><mesh name=\"m\" file=\"gone.stl\"/></asset>"
+                "<worldbody><geom type=\"mesh\" mesh=\"m\"/></worldbody></mujoco>");
   CHECK_THROWS_WITH(sim::WorldModel::Load(missing_mesh, kVehicle),
                     Contains("missing_mesh.xml") && Contains("gone.stl"));
   CHECK_THROWS_AS(sim::WorldModel::Load(moving, kVehicle), sim::SimError);
