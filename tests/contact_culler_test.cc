@@ -57,13 +57,13 @@ TEST_CASE("culling far geoms leaves MuJoCo's contacts unchanged") {
     const Eigen::Quaterniond q =
         Eigen::Quaterniond(Eigen::Vector4d(unit(rng), unit(rng), unit(rng), unit(rng)))
             .normalized();
+    const double servo_rad = 2.0 * unit(rng);
     for (mjData* d : {d_full.get(), d_culled.get()}) {
       double* root = d->qpos + v.root_qpos_adr;
       root[0] = p.x(), root[1] = p.y(), root[2] = p.z();
       root[3] = q.w(), root[4] = q.x(), root[5] = q.y(), root[6] = q.z();
-      d->qpos[v.servo_qpos_adr] = 2.0 * unit(rng);
+      d->qpos[v.servo_qpos_adr] = servo_rad;
     }
-    d_culled->qpos[v.servo_qpos_adr] = d_full->qpos[v.servo_qpos_adr];
     culler.Update(culled.get(), d_culled.get());
     mj_forward(full.get(), d_full.get());
     mj_forward(culled.get(), d_culled.get());
