@@ -1,5 +1,6 @@
 #include "sim/trajectory.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 
@@ -115,9 +116,12 @@ Reference Trajectory::SampleSegment(const Segment& seg, double t_s) const {
 
 Reference Trajectory::Sample(double t_s) const {
   assert(!segments_.empty());
-  for (const Segment& seg : segments_) {
-    if (t_s < seg.t0_s + seg.duration_s) return SampleSegment(seg, t_s);
-  }
+  // Segments are contiguous in time: find the one whose span holds t_s.
+  const auto after = std::upper_bound(segments_.begin(), segments_.end(), t_s,
+                                      [](double t, const Segment& seg) {
+                                        return t < seg.t0_s + seg.duration_s;
+                                      });
+  if (after != segments_.end()) return SampleSegment(*after, t_s);
   Reference end = SampleSegment(segments_.back(), t_s);
   end.v_mps.setZero();
   end.a_mps2.setZero();
