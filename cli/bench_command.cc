@@ -21,8 +21,8 @@ double ThreadCpuSeconds() {
 }  // namespace
 
 int BenchSim(const std::string& scenario_path, bool json) {
-  const std::string path = scenario_path.empty() ? scenario::DefaultScenarioPath() : scenario_path;
-  PreparedRun run = PrepareRun(path, {});
+  PreparedRun run = PrepareRun(scenario_path, {});
+  const std::string& path = run.scenario.file;
   sim::Simulation& sim = *run.simulation;
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = ThreadCpuSeconds();

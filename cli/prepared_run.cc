@@ -6,7 +6,8 @@ PreparedRun PrepareRun(const std::string& scenario_path,
                        const std::vector<std::string>& overrides) {
   PreparedRun run;
   try {
-    run.scenario = scenario::LoadScenario(scenario_path, overrides);
+    run.scenario = scenario::LoadScenario(
+        scenario_path.empty() ? scenario::DefaultScenarioPath() : scenario_path, overrides);
   } catch (const scenario::ConfigError& e) {
     throw InputError(e.what());
   }

@@ -27,7 +27,7 @@ struct PreparedRun {
   std::unique_ptr<sim::Simulation> simulation;
 };
 
-// Throws InputError.
+// An empty path means the default scenario, scenarios/indoor_loop.yaml. Throws InputError.
 PreparedRun PrepareRun(const std::string& scenario_path, const std::vector<std::string>& overrides);
 
 }  // namespace nodlab::cli

@@ -107,9 +107,8 @@ std::vector<std::string> CollectOverrides(const RunOptions& options) {
 }
 
 int RunScenario(const RunOptions& options) {
-  const std::string path =
-      options.scenario_path.empty() ? scenario::DefaultScenarioPath() : options.scenario_path;
-  PreparedRun run = PrepareRun(path, CollectOverrides(options));
+  PreparedRun run = PrepareRun(options.scenario_path, CollectOverrides(options));
+  const std::string& path = run.scenario.file;
   const fs::path out = options.out_dir.empty() ? fs::path("runs") / fs::path(path).stem()
                                                : fs::path(options.out_dir);
   fs::create_directories(out);

@@ -64,6 +64,7 @@ Simulation::Simulation(const WorldModel& world, const FlightSetup& setup)
   culler_ = std::make_unique<ContactCuller>(model_.get(), d, vehicle_);
   monitor_ = std::make_unique<CollisionMonitor>(model_.get(), vehicle_, spot_);
   last_position_m_ = rest;
+  state_ = ReadState();
 }
 
 BodyPose Simulation::body_pose() const {
@@ -95,7 +96,8 @@ void Simulation::ApplyControls(const Reference& ref, const VehicleState& state) 
       servo_.Torque(goal, d->qpos[vehicle_.servo_qpos_adr], d->qvel[vehicle_.servo_qvel_adr]);
 }
 
-void Simulation::UpdateStats(const Reference& ref, const VehicleState& state) {
+void Simulation::UpdateStats(const Reference& ref) {
+  const VehicleState& state = state_;
   stats_.path_length_m += (state.p_world_m - last_position_m_).norm();
   last_position_m_ = state.p_world_m;
   stats_.max_speed_mps = std::max(stats_.max_speed_mps, state.v_world_mps.head<2>().norm());
@@ -128,11 +130,12 @@ void Simulation::UpdateStatus(const Reference& ref) {
 void Simulation::Step() {
   if (!running()) return;
   const Reference ref = trajectory_->Sample(time_s());
-  ApplyControls(ref, ReadState());
+  ApplyControls(ref, state_);
   culler_->Update(model_.get(), data_.get());
   mj_step(model_.get(), data_.get());
   ++steps_;
-  UpdateStats(ref, ReadState());
+  state_ = ReadState();
+  UpdateStats(ref);
   UpdateStatus(ref);
 }
 

@@ -82,7 +82,7 @@ class Simulation {
  private:
   VehicleState ReadState() const;
   void ApplyControls(const Reference& ref, const VehicleState& state);
-  void UpdateStats(const Reference& ref, const VehicleState& state);
+  void UpdateStats(const Reference& ref);
   void UpdateStatus(const Reference& ref);
 
   FlightSetup setup_;
@@ -102,6 +102,7 @@ class Simulation {
   std::optional<int64_t> touchdown_step_;
   int64_t steps_ = 0;
   Eigen::Vector3d last_position_m_;
+  VehicleState state_;  // after the latest step, which is the input of the next one
   FlightStats stats_;
 };
 

@@ -1,7 +1,6 @@
 #include "sim/world_model.h"
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
