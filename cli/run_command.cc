@@ -49,13 +49,12 @@ class ProgressLine {
   Clock::time_point start_, last_;
 };
 
-nlohmann::json FlightJson(const sim::Simulation& sim, double wall_s) {
+// Sim-time figures only, so the file is as deterministic as the flight itself.
+nlohmann::json FlightJson(const sim::Simulation& sim) {
   const sim::FlightStats& st = sim.stats();
   nlohmann::json j = {
       {"status", sim::FlightStatusName(sim.status())},
       {"sim_time_s", sim.time_s()},
-      {"wall_time_s", wall_s},
-      {"realtime_factor", wall_s > 0 ? sim.time_s() / wall_s : 0.0},
       {"planned_path_length_m", sim.trajectory().route_length_m()},
       {"path_length_m", st.path_length_m},
       {"max_speed_mps", st.max_speed_mps},
@@ -133,8 +132,11 @@ int RunScenario(const RunOptions& options) {
   progress.Finish();
   ground_truth.Close();
   const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
-  const nlohmann::json flight = FlightJson(sim, wall_s);
-  WriteText(out / "flight.json", flight.dump(2) + "\n");
+  WriteText(out / "flight.json", FlightJson(sim).dump(2) + "\n");
+  // Wall-clock figures differ from run to run: kept apart from the byte-identical files.
+  const nlohmann::json timing = {{"wall_time_s", wall_s},
+                                 {"realtime_factor", wall_s > 0 ? sim.time_s() / wall_s : 0.0}};
+  WriteText(out / "timing.json", timing.dump(2) + "\n");
 
   const sim::FlightStats& st = sim.stats();
   std::printf("%s: %s after %.1f s sim (%.0fx real time)\n", run.scenario.file.c_str(),
@@ -144,7 +146,8 @@ int RunScenario(const RunOptions& options) {
               st.max_turn_rate_radps);
   std::printf("  max tracking error %.3f m, landed %.3f m from the take-off point\n",
               st.max_tracking_error_m, st.landing_error_m);
-  std::printf("  wrote %s/{scenario.yaml,ground_truth.tum,flight.json}\n", out.string().c_str());
+  std::printf("  wrote %s/{scenario.yaml,ground_truth.tum,flight.json,timing.json}\n",
+              out.string().c_str());
   if (sim.status() != sim::FlightStatus::kLanded) {
     std::fprintf(stderr, "nodlab run: %s; kept what was recorded in %s\n", FailureLine(sim).c_str(),
                  out.string().c_str());

@@ -65,6 +65,8 @@ std::string TakeOverCompiler(XMLElement* root, const fs::path& world_dir, bool* 
   *degrees = true;  // MuJoCo's default
   for (XMLElement* c = root->FirstChildElement("compiler"); c;
        c = c->NextSiblingElement("compiler")) {
+    // meshdir wins over assetdir, as in MuJoCo.
+    if (const char* dir = c->Attribute("assetdir")) mesh_dir = world_dir / dir;
     if (const char* dir = c->Attribute("meshdir")) mesh_dir = world_dir / dir;
     if (const char* angle = c->Attribute("angle")) *degrees = std::string(angle) != "radian";
     for (const char* attr : {"meshdir", "texturedir", "angle", "assetdir"})

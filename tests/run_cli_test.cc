@@ -22,7 +22,7 @@ TEST_CASE("the same scenario and seed give byte-identical files, and scenario.ya
   REQUIRE(a.exit_code == 0);
   REQUIRE(b.exit_code == 0);
   CHECK(a.err.empty());  // no progress line when stderr is not a terminal
-  for (const char* file : {"scenario.yaml", "ground_truth.tum"}) {
+  for (const char* file : {"scenario.yaml", "ground_truth.tum", "flight.json"}) {
     const std::string first = test::ReadFile(dir.File("a/") + file);
     CHECK(!first.empty());
     CHECK(first == test::ReadFile(dir.File("b/") + file));
@@ -33,6 +33,7 @@ TEST_CASE("the same scenario and seed give byte-identical files, and scenario.ya
   CHECK(test::ReadFile(dir.File("a/ground_truth.tum")) ==
         test::ReadFile(dir.File("c/ground_truth.tum")));
   CHECK_THAT(test::ReadFile(dir.File("a/flight.json")), Contains("\"status\": \"landed\""));
+  CHECK_THAT(test::ReadFile(dir.File("a/timing.json")), Contains("\"realtime_factor\""));
 }
 
 TEST_CASE("ground_truth.tum holds the body pose at 200 Hz in TUM format") {

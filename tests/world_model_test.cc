@@ -57,6 +57,13 @@ TEST_CASE("meshes from binary STL and OBJ load, relative to the world file") {
   const sim::WorldModel w = sim::WorldModel::Load(world, kVehicle);
   CHECK(w.model()->nmesh == 2);
   CHECK(w.model()->mesh_vertnum[0] == 4);
+  // A world's own assetdir is honoured as MuJoCo honours it.
+  const std::string with_assetdir =
+      dir.Write("assetdir.xml",
+                "<mujoco><compiler angle=\"radian\" assetdir=\"meshes\"/><asset>"
+                "<mesh name=\"b\" file=\"tet.obj\"/></asset><worldbody>"
+                "<geom name=\"obj\" type=\"mesh\" mesh=\"b\"/></worldbody></mujoco>");
+  CHECK(sim::WorldModel::Load(with_assetdir, kVehicle).model()->nmesh == 1);
 }
 
 TEST_CASE("a world written in degrees is read as MuJoCo reads it alone") {
