@@ -9,6 +9,7 @@
 #include "cli/bench_command.h"
 #include "cli/prepared_run.h"
 #include "cli/run_command.h"
+#include "cli/scan_command.h"
 #include "scenarios/scenario.h"
 
 namespace {
@@ -51,6 +52,18 @@ void AddBench(CLI::App& app, BenchOptions& options, int& result) {
   sim->callback([&] { result = nodlab::cli::BenchSim(options.scenario, options.json); });
 }
 
+void AddScan(CLI::App& app, nodlab::cli::ScanOptions& scan, int& result) {
+  CLI::App* cmd = app.add_subcommand(
+      "scan", "Print one UTM-30LX scan of a world from a pose: step angle_rad range_m intensity");
+  cmd->add_option("world", scan.world, "MJCF world file")->required();
+  cmd->add_option("--lidar-pose", scan.lidar_pose,
+                  "optical centre X Y Z [m] ROLL PITCH YAW [rad], R = Rz(yaw) Ry(pitch) Rx(roll)")
+      ->required();
+  cmd->add_flag("--no-noise", scan.no_noise, "no range noise (quantisation to 1 mm stays)");
+  cmd->add_option("--seed", scan.seed, "noise seed");
+  cmd->callback([&] { result = nodlab::cli::ScanWorld(scan); });
+}
+
 void AddKeys(CLI::App& app, int& result) {
   CLI::App* keys = app.add_subcommand("keys", "List every scenario key with type, range, default");
   keys->callback([&] {
@@ -69,6 +82,8 @@ int main(int argc, char** argv) {
   AddRun(app, run, result);
   BenchOptions bench;
   AddBench(app, bench, result);
+  nodlab::cli::ScanOptions scan;
+  AddScan(app, scan, result);
   AddKeys(app, result);
   try {
     app.parse(argc, argv);

@@ -13,6 +13,78 @@ namespace {
 
 namespace fs = std::filesystem;
 
+void BindLidar(ConfigSchema* c, sensors::LidarConfig* l) {
+  c->Flag("lidar.noise", &l->noise, "Gaussian range noise");
+  c->Number("lidar.sigma_near_m", &l->sigma_near_m, 0.0, 1.0,
+            "range noise sigma up to lidar.near_limit_m [m] (datasheet +-30 mm as 3 sigma)");
+  c->Number("lidar.sigma_far_m", &l->sigma_far_m, 0.0, 1.0,
+            "range noise sigma beyond lidar.near_limit_m [m] (datasheet +-50 mm as 3 sigma)");
+  c->Number("lidar.near_limit_m", &l->near_limit_m, 0.0, 60.0,
+            "range where the far noise sigma takes over [m]");
+  c->Flag("lidar.quantise", &l->quantise, "report whole millimetres, as on the wire");
+  c->Number("lidar.max_range_m", &l->max_range_m, 0.1, 60.0, "no return beyond this range [m]");
+  c->Flag("lidar.grazing_dropout", &l->grazing_dropout,
+          "no return beyond lidar.max_incidence_rad from the surface normal");
+  c->Number("lidar.max_incidence_rad", &l->max_incidence_rad, 0.0, M_PI / 2,
+            "largest angle between beam and surface normal that still returns [rad]");
+  c->Flag("lidar.translucency", &l->translucency,
+          "a geom's rgba alpha is the fraction of beams it stops (prop discs, glass)");
+  c->Flag("lidar.mixed_pixels", &l->mixed_pixels,
+          "a beam straddling a depth edge reports a range between the surfaces");
+  c->Flag("lidar.multi_echo", &l->multi_echo,
+          "report up to 3 echoes per step (UTM-30LX-EW); replaces mixed pixels");
+  c->Number("lidar.beam_width_rad", &l->beam_width_rad, 0.0, 0.05,
+            "full width of the beam's footprint in the scan plane [rad] (assumed one step)");
+  c->Number("lidar.edge_gap_m", &l->edge_gap_m, 0.001, 10.0,
+            "range jump between neighbouring steps that counts as a depth edge [m]");
+}
+
+void BindImu(ConfigSchema* c, sensors::ImuConfig* i, sensors::VibrationConfig* v) {
+  c->Number("imu.rate_hz", &i->rate_hz, 10.0, 500.0, "IMU output rate [Hz] (the paper: 150)");
+  c->Number("imu.gyro_noise_density", &i->gyro_noise_density_radps_per_rthz, 0.0, 1.0,
+            "gyro white noise [rad/s/sqrt(Hz)] (MPU-6000 datasheet)");
+  c->Number("imu.accel_noise_density", &i->accel_noise_density_mps2_per_rthz, 0.0, 1.0,
+            "accelerometer white noise [m/s^2/sqrt(Hz)] (MPU-6000 datasheet)");
+  c->Number("imu.gyro_bias_random_walk", &i->gyro_bias_random_walk_radps_per_rts, 0.0, 1.0,
+            "gyro bias random walk [rad/s/sqrt(s)]");
+  c->Number("imu.accel_bias_random_walk", &i->accel_bias_random_walk_mps2_per_rts, 0.0, 1.0,
+            "accelerometer bias random walk [m/s^2/sqrt(s)]");
+  c->Number("imu.gyro_turn_on_bias_radps", &i->gyro_turn_on_bias_radps, 0.0, 1.0,
+            "per-axis sigma of the gyro bias left after boot calibration [rad/s]");
+  c->Number("imu.accel_turn_on_bias_mps2", &i->accel_turn_on_bias_mps2, 0.0, 5.0,
+            "per-axis sigma of the accelerometer bias left after calibration [m/s^2]");
+  c->Number("imu.tilt_error_rad", &i->tilt_error_rad, 0.0, 0.5,
+            "sigma of the attitude estimate's roll and pitch error [rad]");
+  c->Number("imu.tilt_correlation_time_s", &i->tilt_correlation_time_s, 0.01, 1000.0,
+            "correlation time of the roll and pitch error [s]");
+  c->Number("imu.yaw_random_walk", &i->yaw_random_walk_rad_per_rts, 0.0, 1.0,
+            "heading error random walk of the attitude estimate [rad/sqrt(s)]");
+  c->Flag("imu.white_noise", &i->white_noise, "gyro and accelerometer white noise");
+  c->Flag("imu.bias", &i->bias, "turn-on bias and bias random walk");
+  c->Flag("imu.attitude_error", &i->attitude_error, "error of the attitude estimate");
+  c->Flag("imu.vibration", &v->enabled, "servo-reversal vibration on the accelerometer");
+  c->Number("imu.vibration_frequency_hz", &v->frequency_hz, 1.0, 70.0,
+            "structural mode the reversals excite [Hz] (below the 75 Hz IMU Nyquist)");
+  c->Number("imu.vibration_damping", &v->damping_ratio, 0.0, 0.99,
+            "damping ratio of that mode");
+  c->Number("imu.vibration_gain_mps2_per_radps", &v->gain_mps2_per_radps, 0.0, 10.0,
+            "burst peak per rad/s of servo rate change at a reversal [m/s^2 per rad/s]");
+}
+
+void BindSensors(ConfigSchema* c, sensors::SensorConfig* s) {
+  BindLidar(c, &s->lidar);
+  c->Flag("lidar.sees_airframe", &s->lidar_sees_airframe,
+          "the LiDAR sees the vehicle's own arms, legs and props (self-returns)");
+  sensors::EncoderConfig& e = s->encoder;
+  c->Number("encoder.poll_rate_hz", &e.poll_rate_hz, 1.0, 1000.0,
+            "servo Present Position reads per second [Hz]");
+  c->Number("encoder.latency_s", &e.latency_s, 0.0, 0.1,
+            "from the position latch to the host's receipt [s]");
+  c->Number("encoder.jitter_ticks", &e.jitter_ticks, 0.0, 10.0,
+            "potentiometer jitter before quantisation [ticks, 1 sigma]");
+  BindImu(c, &s->imu, &s->vibration);
+}
+
 ConfigSchema Bind(Scenario* s) {
   ConfigSchema c;
   sim::MissionConfig& m = s->flight.mission;
@@ -67,6 +139,11 @@ ConfigSchema Bind(Scenario* s) {
   c.Number("servo.max_angle_rad", &nod.max_rad, -2.6, 2.6, "upper nod limit [rad]");
   c.Number("servo.sweep_rate_hz", &nod.sweep_rate_hz, 0.05, 5.0,
            "sweeps (limit to limit) per second [Hz]");
+
+  c.Choice("servo.axis", &s->servo_axis, {"nod", "turn"},
+           "servo axis: nod (pitch, the paper's rig) or turn (about the beam's forward axis, "
+           "LOAM's rig)");
+  BindSensors(&c, &s->sensors);
 
   c.Number("output.ground_truth_rate_hz", &s->output.ground_truth_rate_hz, 1.0, 10000.0,
            "rate of ground_truth.tum [Hz]; must divide the physics rate");

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scenarios/config_schema.h"
+#include "sensors/sensor_rig.h"
 #include "sim/simulation.h"
 
 namespace nodlab::scenario {
@@ -27,6 +28,9 @@ struct Scenario {
   // Every random stream of the run derives from it.
   uint64_t seed = 1;
   sim::FlightSetup flight;
+  // "nod" or "turn": the servo's axis on the airframe.
+  std::string servo_axis = "nod";
+  sensors::SensorConfig sensors;
   OutputConfig output;
 
   // Where each key's value came from ("file:line", "--set"), for later error messages.

@@ -18,13 +18,17 @@ Eigen::Vector3d BeamDirection(double angle_rad) {
   return Eigen::Vector3d(std::cos(angle_rad), std::sin(angle_rad), 0.0);
 }
 
-// Whether step i's beam may straddle a depth edge: a neighbour's return differs much, or one of
-// them has none.
+// Whether step i's beam may straddle a depth edge: a neighbour's return is off another surface
+// much nearer or farther, or one of them has none. A steep but continuous surface (one geom) is
+// no edge.
 bool NearEdge(const std::vector<std::optional<BeamHit>>& centre, int i, double gap_m) {
   for (int j : {i - 1, i + 1}) {
     if (j < 0 || j >= static_cast<int>(centre.size())) continue;
     if (centre[i].has_value() != centre[j].has_value()) return true;
-    if (centre[i] && std::abs(centre[i]->range_m - centre[j]->range_m) > gap_m) return true;
+    if (centre[i] && centre[i]->geom_id != centre[j]->geom_id &&
+        std::abs(centre[i]->range_m - centre[j]->range_m) > gap_m) {
+      return true;
+    }
   }
   return false;
 }
@@ -63,52 +67,64 @@ LidarScan Utm30lxModel::Scan(double t_start_s, uint64_t scan_index,
   return scan;
 }
 
-// The first surface that stops the beam: a translucent one stops it with the probability of its
-// opacity, else the beam goes on from just behind it.
+// The first surface that stops the beam: a translucent geom stops it with the probability of its
+// opacity, else the beam goes on through it (its far side included) to whatever lies behind.
 std::optional<BeamHit> Utm30lxModel::CastBeam(const BeamOrigin& origin, double angle_rad,
                                               std::mt19937_64* rng) {
   const Eigen::Vector3d dir = BeamDirection(angle_rad);
   double from_m = 0.0;
+  int passed_geom = -1;
   for (;;) {
     ++rays_cast_;
     std::optional<BeamHit> hit = world_->Cast(origin, dir, from_m, config_.max_range_m);
     if (!hit || !config_.translucency) return hit;
     const double opacity = world_->opacity(hit->geom_id);
-    if (opacity >= 1.0 || std::uniform_real_distribution<double>(0.0, 1.0)(*rng) < opacity) {
+    if (hit->geom_id != passed_geom &&
+        (opacity >= 1.0 || std::uniform_real_distribution<double>(0.0, 1.0)(*rng) < opacity)) {
       return hit;
     }
+    passed_geom = hit->geom_id;
     from_m = hit->range_m + 1e-6;
   }
 }
 
-// Three rays across the footprint, grouped into surfaces nearest first.
+// Three rays across the footprint (centre and both rims), grouped into surfaces nearest first. A surface's range is
+// that of the ray nearest the beam's centre, so a steep surface is not biased by its curvature
+// in range; rays at grazing incidence block the beam but return no light.
 std::vector<Utm30lxModel::Echo> Utm30lxModel::FootprintEchoes(const BeamOrigin& origin,
                                                               double angle_rad,
                                                               std::mt19937_64* rng) {
-  const double offset = config_.beam_width_rad / 3.0;
-  std::vector<BeamHit> hits;
-  for (double a : {angle_rad - offset, angle_rad, angle_rad + offset}) {
-    if (std::optional<BeamHit> hit = CastBeam(origin, a, rng)) hits.push_back(*hit);
+  // Centre and rims: with the footprint one step wide, every edge between two steps falls within
+  // the footprint of one of them.
+  const double offset = config_.beam_width_rad / 2.0;
+  const double min_cos = config_.grazing_dropout ? std::cos(config_.max_incidence_rad) : 0.0;
+  struct Part {
+    BeamHit hit;
+    int distance_from_centre;
+  };
+  std::vector<Part> parts;
+  for (int k = -1; k <= 1; ++k) {
+    std::optional<BeamHit> hit = CastBeam(origin, angle_rad + k * offset, rng);
+    if (hit && hit->cos_incidence >= min_cos) parts.push_back({*hit, std::abs(k)});
   }
-  std::sort(hits.begin(), hits.end(),
-            [](const BeamHit& a, const BeamHit& b) { return a.range_m < b.range_m; });
+  std::sort(parts.begin(), parts.end(),
+            [](const Part& a, const Part& b) { return a.hit.range_m < b.hit.range_m; });
   std::vector<Echo> surfaces;
-  std::vector<int> counts;
-  for (size_t k = 0; k < hits.size(); ++k) {
-    const BeamHit& h = hits[k];
-    if (k == 0 || h.range_m - hits[k - 1].range_m > config_.edge_gap_m) {
-      surfaces.push_back({0.0, 0.0, world_->reflectivity(h.geom_id), 0.0});
-      counts.push_back(0);
+  std::vector<int> best;  // distance from centre of the ray giving the surface's range
+  for (size_t k = 0; k < parts.size(); ++k) {
+    const Part& p = parts[k];
+    const bool same = k > 0 && (p.hit.geom_id == parts[k - 1].hit.geom_id ||
+                                p.hit.range_m - parts[k - 1].hit.range_m <= config_.edge_gap_m);
+    if (!same) {
+      surfaces.push_back({p.hit.range_m, p.hit.cos_incidence,
+                          world_->reflectivity(p.hit.geom_id), 0.0});
+      best.push_back(p.distance_from_centre);
+    } else if (p.distance_from_centre < best.back()) {
+      surfaces.back().range_m = p.hit.range_m;
+      surfaces.back().cos_incidence = p.hit.cos_incidence;
+      best.back() = p.distance_from_centre;
     }
-    Echo& s = surfaces.back();
-    s.range_m += h.range_m;
-    s.cos_incidence += h.cos_incidence;
-    s.fraction += 1.0 / 3.0;
-    ++counts.back();
-  }
-  for (size_t k = 0; k < surfaces.size(); ++k) {
-    surfaces[k].range_m /= counts[k];
-    surfaces[k].cos_incidence /= counts[k];
+    surfaces.back().fraction += 1.0 / 3.0;
   }
   if (config_.multi_echo || surfaces.size() < 2) return surfaces;
   // One echo from several surfaces: the sensor reports a range between them.

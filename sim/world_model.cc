@@ -114,9 +114,25 @@ void ParseFile(const std::string& path, const char* what, XMLDocument* doc) {
   }
 }
 
+XMLElement* FindNamed(XMLElement* e, const char* tag, const std::string& name) {
+  for (XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    if (std::string(c->Name()) == tag && c->Attribute("name", name.c_str())) return c;
+    if (XMLElement* found = FindNamed(c, tag, name)) return found;
+  }
+  return nullptr;
+}
+
+void SetServoAxis(const std::string& path, XMLDocument* vehicle, ServoAxis axis) {
+  XMLElement* joint = FindNamed(vehicle->RootElement(), "joint", "uav_servo");
+  if (!joint) throw SimError(path + ": no hinge joint named 'uav_servo' (the LiDAR servo)");
+  // The LiDAR body's frame is the sensor's: y is the pitch axis, x the beam at step 540.
+  joint->SetAttribute("axis", axis == ServoAxis::kNod ? "0 1 0" : "1 0 0");
+}
+
 }  // namespace
 
-WorldModel WorldModel::Load(const std::string& world_path, const std::string& vehicle_path) {
+WorldModel WorldModel::Load(const std::string& world_path, const std::string& vehicle_path,
+                            ServoAxis servo_axis) {
   const fs::path world = fs::absolute(world_path).lexically_normal();
   XMLDocument doc;
   ParseFile(world.string(), "world", &doc);
@@ -135,6 +151,7 @@ WorldModel WorldModel::Load(const std::string& world_path, const std::string& ve
   WriteFile(scratch.path() / "world.xml", world_text.CStr());
   XMLDocument vehicle;
   ParseFile(fs::absolute(vehicle_path).string(), "vehicle model", &vehicle);
+  SetServoAxis(fs::absolute(vehicle_path).string(), &vehicle, servo_axis);
   tinyxml2::XMLPrinter vehicle_text;
   vehicle.Print(&vehicle_text);
   WriteFile(scratch.path() / "vehicle.xml", vehicle_text.CStr());

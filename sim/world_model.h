@@ -14,10 +14,16 @@
 
 namespace nodlab::sim {
 
+// How the servo carries the LiDAR: nodding about the body's pitch axis (the paper's rig), or
+// turning about the sensor's forward axis (LOAM's back-and-forth rig).
+enum class ServoAxis { kNod, kTurn };
+
 class WorldModel {
  public:
-  // Throws SimError naming the file on a missing or invalid world or vehicle file.
-  static WorldModel Load(const std::string& world_path, const std::string& vehicle_path);
+  // Throws SimError naming the file on a missing or invalid world or vehicle file. The vehicle's
+  // servo hinge `uav_servo` is set to turn about `servo_axis`.
+  static WorldModel Load(const std::string& world_path, const std::string& vehicle_path,
+                         ServoAxis servo_axis = ServoAxis::kNod);
 
   const mjModel* model() const { return model_.get(); }
   const std::string& world_path() const { return world_path_; }

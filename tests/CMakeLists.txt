@@ -14,6 +14,7 @@ add_executable(nodlab_tests
   run_cli_test.cc
   servo_motor_test.cc
   trajectory_test.cc
+  utm30lx_model_test.cc
   vehicle_test.cc
   world_model_test.cc
 )
