@@ -12,6 +12,8 @@ add_executable(nodlab_tests
   flight_test.cc
   rotor_mixer_test.cc
   run_cli_test.cc
+  scan_timing_test.cc
+  sensor_rig_test.cc
   servo_motor_test.cc
   trajectory_test.cc
   utm30lx_model_test.cc
