@@ -8,4 +8,8 @@ namespace nodlab::cli {
 // Physics + controller real-time factor over the whole default mission, on the calling thread.
 int BenchSim(const std::string& scenario_path, bool json);
 
+// The LiDAR's rays per CPU second over the first duration_s of the mission, pose interpolation
+// included, and what the moving airframe costs per physics step.
+int BenchRays(const std::string& scenario_path, double duration_s, bool json);
+
 }  // namespace nodlab::cli

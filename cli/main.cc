@@ -38,6 +38,7 @@ void AddRun(CLI::App& app, nodlab::cli::RunOptions& run, int& result) {
 struct BenchOptions {
   std::string scenario;
   bool json = false;
+  double duration_s = 30.0;
 };
 
 void AddBench(CLI::App& app, BenchOptions& options, int& result) {
@@ -50,6 +51,16 @@ void AddBench(CLI::App& app, BenchOptions& options, int& result) {
   sim->add_flag("--json", options.json,
                 "print one JSON object (key realtime_factor) instead of a table");
   sim->callback([&] { result = nodlab::cli::BenchSim(options.scenario, options.json); });
+  CLI::App* rays = bench->add_subcommand(
+      "rays", "LiDAR rays per CPU second on the indoor mission, per-ray pose interpolation included");
+  rays->add_option("--scenario", options.scenario,
+                   "scenario to fly (default: scenarios/indoor_loop.yaml)");
+  rays->add_option("--duration", options.duration_s, "seconds of the mission to scan (default 30)")
+      ->check(CLI::PositiveNumber);
+  rays->add_flag("--json", options.json, "print one JSON object (key rays_per_s)");
+  rays->callback([&] {
+    result = nodlab::cli::BenchRays(options.scenario, options.duration_s, options.json);
+  });
 }
 
 void AddScan(CLI::App& app, nodlab::cli::ScanOptions& scan, int& result) {

@@ -22,6 +22,15 @@ MotionSample MotionHistory::At(double t_s) const {
   return Interpolate(*(after - 1), *after, t_s);
 }
 
+std::vector<MotionSample> MotionHistory::Bracket(double from_s, double to_s) const {
+  assert(Covers(from_s) && Covers(to_s) && from_s <= to_s);
+  const auto by_time = [](const MotionSample& s, double t) { return s.t_s < t; };
+  auto first = std::lower_bound(samples_.begin(), samples_.end(), from_s, by_time);
+  if (first != samples_.begin() && first->t_s > from_s) --first;
+  const auto last = std::lower_bound(first, samples_.end(), to_s, by_time);
+  return std::vector<MotionSample>(first, last + 1);
+}
+
 MotionSample Interpolate(const MotionSample& a, const MotionSample& b, double t_s) {
   const double w = (t_s - a.t_s) / (b.t_s - a.t_s);
   MotionSample s;

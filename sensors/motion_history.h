@@ -6,6 +6,7 @@
 #pragma once
 
 #include <deque>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -34,6 +35,9 @@ class MotionHistory {
   }
   // The state at t_s; asserts Covers(t_s).
   MotionSample At(double t_s) const;
+  // The recorded samples that bracket [from_s, to_s] (both covered): the last at or before
+  // from_s through the first at or after to_s.
+  std::vector<MotionSample> Bracket(double from_s, double to_s) const;
 
  private:
   double span_s_;

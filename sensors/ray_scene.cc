@@ -1,5 +1,6 @@
 #include "sensors/ray_scene.h"
 
+#include <algorithm>
 #include <cassert>
 #include <limits>
 #include <string>
@@ -65,23 +66,29 @@ void BoundsCallback(const RTCBoundsFunctionArguments* args) {
   b->upper_z = std::nextafter(static_cast<float>(hi.z()), INFINITY);
 }
 
+// Called for single rays and for packets; each valid lane is intersected in double precision.
 void IntersectCallback(const RTCIntersectFunctionNArguments* args) {
-  assert(args->N == 1);  // only rtcIntersect1 is used
-  if (!args->valid[0]) return;
   const auto* g = static_cast<const AnalyticGeom*>(args->geometryUserPtr);
-  RTCRayHit* rh = reinterpret_cast<RTCRayHit*>(args->rayhit);
-  const Vector3d o(rh->ray.org_x, rh->ray.org_y, rh->ray.org_z);
-  const Vector3d d(rh->ray.dir_x, rh->ray.dir_y, rh->ray.dir_z);
-  const std::optional<LocalHit> hit = CastAnalytic(*g, o, d);
-  if (!hit || hit->distance < rh->ray.tnear || hit->distance > rh->ray.tfar) return;
-  rh->ray.tfar = static_cast<float>(hit->distance);
-  rh->hit.Ng_x = static_cast<float>(hit->normal.x());
-  rh->hit.Ng_y = static_cast<float>(hit->normal.y());
-  rh->hit.Ng_z = static_cast<float>(hit->normal.z());
-  rh->hit.u = rh->hit.v = 0.0f;
-  rh->hit.primID = args->primID;
-  rh->hit.geomID = args->geomID;
-  rh->hit.instID[0] = args->context->instID[0];
+  RTCRayN* rays = RTCRayHitN_RayN(args->rayhit, args->N);
+  RTCHitN* hits = RTCRayHitN_HitN(args->rayhit, args->N);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    const RTCRay ray = rtcGetRayFromRayN(rays, args->N, i);
+    const std::optional<LocalHit> hit =
+        CastAnalytic(*g, Vector3d(ray.org_x, ray.org_y, ray.org_z),
+                     Vector3d(ray.dir_x, ray.dir_y, ray.dir_z));
+    if (!hit || hit->distance < ray.tnear || hit->distance > ray.tfar) continue;
+    RTCRayN_tfar(rays, args->N, i) = static_cast<float>(hit->distance);
+    RTCHit h;
+    h.Ng_x = static_cast<float>(hit->normal.x());
+    h.Ng_y = static_cast<float>(hit->normal.y());
+    h.Ng_z = static_cast<float>(hit->normal.z());
+    h.u = h.v = 0.0f;
+    h.primID = args->primID;
+    h.geomID = args->geomID;
+    h.instID[0] = args->context->instID[0];
+    rtcCopyHitToHitN(hits, &h, args->N, i);
+  }
 }
 
 void BoxTriangles(const Vector3d& half, const Matrix3d& R, const Vector3d& p, int geom_id,
@@ -146,7 +153,8 @@ struct RayScene::Impl {
 
   void AddGeom(const mjModel* m, int geom, const Matrix3d& R, const Vector3d& p);
   void Commit();
-  std::optional<RayHit> Refine(const RTCRayHit& rh, const Vector3d& o, const Vector3d& d) const;
+  RayHit Refine(unsigned geom_id, unsigned prim_id, float tfar, const Vector3d& Ng,
+                const Vector3d& o, const Vector3d& d) const;
 };
 
 void RayScene::Impl::AddGeom(const mjModel* m, int geom, const Matrix3d& R, const Vector3d& p) {
@@ -197,21 +205,20 @@ void RayScene::Impl::Commit() {
 
 // Embree decided which primitive is first (in float); the distance and normal are recomputed in
 // double from the primitive itself.
-std::optional<RayHit> RayScene::Impl::Refine(const RTCRayHit& rh, const Vector3d& o,
-                                             const Vector3d& d) const {
-  if (rh.hit.geomID == triangle_geom_id) {
-    const Eigen::Vector3i& f = faces[rh.hit.primID];
+RayHit RayScene::Impl::Refine(unsigned geom_id, unsigned prim_id, float tfar, const Vector3d& Ng,
+                              const Vector3d& o, const Vector3d& d) const {
+  if (geom_id == triangle_geom_id) {
+    const Eigen::Vector3i& f = faces[prim_id];
     const Vector3d& a = verts[f[0]];
     const Vector3d n = (verts[f[1]] - a).cross(verts[f[2]] - a).normalized();
-    const double t = (a - o).dot(n) / d.dot(n);
-    return RayHit{t, face_geom[rh.hit.primID], n};
+    return RayHit{(a - o).dot(n) / d.dot(n), face_geom[prim_id], n};
   }
-  const AnalyticGeom& g = *analytic[rh.hit.geomID];
+  const AnalyticGeom& g = *analytic[geom_id];
   if (const std::optional<LocalHit> hit = CastAnalytic(g, o, d)) {
     return RayHit{hit->distance, g.geom_id, hit->normal};
   }
   // Only a ray grazing the shape, where float and double disagree, gets here.
-  return RayHit{rh.ray.tfar, g.geom_id, Vector3d(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z).normalized()};
+  return RayHit{tfar, g.geom_id, Ng.normalized()};
 }
 
 RayScene::RayScene(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -258,30 +265,71 @@ RayScene RayScene::RigidBody(const mjModel* m, int body_id) {
   return RayScene(BuildScene(m, m->body_weldid[body_id]));
 }
 
+namespace {
+
+void SetRay(const Vector3d& o, const Vector3d& d, double min_m, double max_m, RTCRayN* rays,
+            unsigned N, unsigned i) {
+  RTCRayN_org_x(rays, N, i) = static_cast<float>(o.x());
+  RTCRayN_org_y(rays, N, i) = static_cast<float>(o.y());
+  RTCRayN_org_z(rays, N, i) = static_cast<float>(o.z());
+  RTCRayN_dir_x(rays, N, i) = static_cast<float>(d.x());
+  RTCRayN_dir_y(rays, N, i) = static_cast<float>(d.y());
+  RTCRayN_dir_z(rays, N, i) = static_cast<float>(d.z());
+  RTCRayN_tnear(rays, N, i) = static_cast<float>(min_m);
+  RTCRayN_tfar(rays, N, i) = static_cast<float>(max_m);
+  RTCRayN_mask(rays, N, i) = 0xFFFFFFFFu;
+  RTCRayN_time(rays, N, i) = 0.0f;
+  RTCRayN_flags(rays, N, i) = 0;
+  RTCRayN_id(rays, N, i) = i;
+}
+
+}  // namespace
+
 std::optional<RayHit> RayScene::Cast(const Vector3d& origin, const Vector3d& dir,
                                      double min_range_m, double max_range_m) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh;
-  rh.ray.org_x = static_cast<float>(origin.x());
-  rh.ray.org_y = static_cast<float>(origin.y());
-  rh.ray.org_z = static_cast<float>(origin.z());
-  rh.ray.dir_x = static_cast<float>(dir.x());
-  rh.ray.dir_y = static_cast<float>(dir.y());
-  rh.ray.dir_z = static_cast<float>(dir.z());
-  rh.ray.tnear = static_cast<float>(min_range_m);
-  rh.ray.tfar = static_cast<float>(max_range_m);
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.ray.time = 0.0f;
-  rh.ray.flags = 0;
-  rh.ray.id = 0;
+  SetRay(origin, dir, min_range_m, max_range_m, reinterpret_cast<RTCRayN*>(&rh.ray), 1, 0);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(impl_->scene, &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-  std::optional<RayHit> hit = impl_->Refine(rh, origin, dir);
-  if (hit && (hit->distance_m < min_range_m || hit->distance_m > max_range_m)) return std::nullopt;
+  const RayHit hit = impl_->Refine(rh.hit.geomID, rh.hit.primID, rh.ray.tfar,
+                                   Vector3d(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z), origin, dir);
+  if (hit.distance_m < min_range_m || hit.distance_m > max_range_m) return std::nullopt;
   return hit;
+}
+
+void RayScene::CastBatch(const Vector3d* origins, const Vector3d* dirs, const double* max_range_m,
+                         int n, std::optional<RayHit>* hits) const {
+  constexpr unsigned kN = 16;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  for (int first = 0; first < n; first += kN) {
+    const unsigned lanes = static_cast<unsigned>(std::min<int>(kN, n - first));
+    alignas(64) RTCRayHit16 packet;
+    alignas(64) int valid[kN];
+    auto* rays = reinterpret_cast<RTCRayN*>(&packet.ray);
+    for (unsigned i = 0; i < kN; ++i) {
+      valid[i] = i < lanes ? -1 : 0;
+      const int k = first + static_cast<int>(std::min(i, lanes - 1));
+      SetRay(origins[k], dirs[k], 0.0, max_range_m[k], rays, kN, i);
+      packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+      packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, impl_->scene, &context, &packet);
+    for (unsigned i = 0; i < lanes; ++i) {
+      const int k = first + static_cast<int>(i);
+      hits[k].reset();
+      if (packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+      const RayHit hit = impl_->Refine(
+          packet.hit.geomID[i], packet.hit.primID[i], packet.ray.tfar[i],
+          Vector3d(packet.hit.Ng_x[i], packet.hit.Ng_y[i], packet.hit.Ng_z[i]), origins[k], dirs[k]);
+      if (hit.distance_m >= 0.0 && hit.distance_m <= max_range_m[k]) hits[k] = hit;
+    }
+  }
 }
 
 int RayScene::geom_count() const { return impl_->geom_count; }

@@ -40,6 +40,11 @@ class RayScene {
   // The first surface within [min_range_m, max_range_m] along origin + t * dir (dir unit).
   std::optional<RayHit> Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
                              double min_range_m, double max_range_m) const;
+  // The first surface within [0, max_range_m[i]] of each of n rays, cast as packets: the rays of a
+  // scan fan out from one point, and coherent rays traverse the scene faster together. Each
+  // result is the same as Cast's for the same ray.
+  void CastBatch(const Eigen::Vector3d* origins, const Eigen::Vector3d* dirs,
+                 const double* max_range_m, int n, std::optional<RayHit>* hits) const;
   int geom_count() const;
 
   struct Impl;

@@ -37,4 +37,37 @@ std::optional<BeamHit> SensedWorld::Cast(const BeamOrigin& origin,
   return BeamHit{hit->distance_m, std::abs(hit->normal.dot(dir_hit_frame)), hit->geom_id};
 }
 
+void SensedWorld::CastFan(const std::vector<BeamOrigin>& origins,
+                          const std::vector<Eigen::Vector3d>& dirs_lidar, double max_range_m,
+                          std::vector<std::optional<BeamHit>>* hits) const {
+  const int n = static_cast<int>(origins.size());
+  fan_origin_.resize(n);
+  fan_dir_.resize(n);
+  fan_max_.assign(n, max_range_m);
+  fan_hit_.resize(n);
+  hits->assign(n, std::nullopt);
+  for (int i = 0; i < n; ++i) {
+    fan_origin_[i] = origins[i].T_world_lidar.translation();
+    fan_dir_[i] = origins[i].T_world_lidar.linear() * dirs_lidar[i];
+  }
+  world_.CastBatch(fan_origin_.data(), fan_dir_.data(), fan_max_.data(), n, fan_hit_.data());
+  for (int i = 0; i < n; ++i) {
+    if (const std::optional<RayHit>& h = fan_hit_[i]) {
+      (*hits)[i] = BeamHit{h->distance_m, std::abs(h->normal.dot(fan_dir_[i])), h->geom_id};
+      fan_max_[i] = h->distance_m;
+    }
+  }
+  if (!vehicle_) return;
+  for (int i = 0; i < n; ++i) {
+    fan_origin_[i] = origins[i].T_body_lidar.translation();
+    fan_dir_[i] = origins[i].T_body_lidar.linear() * dirs_lidar[i];
+  }
+  vehicle_->CastBatch(fan_origin_.data(), fan_dir_.data(), fan_max_.data(), n, fan_hit_.data());
+  for (int i = 0; i < n; ++i) {
+    if (const std::optional<RayHit>& h = fan_hit_[i]) {
+      (*hits)[i] = BeamHit{h->distance_m, std::abs(h->normal.dot(fan_dir_[i])), h->geom_id};
+    }
+  }
+}
+
 }  // namespace nodlab::sensors

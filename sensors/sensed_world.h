@@ -38,6 +38,10 @@ class SensedWorld {
   // The first surface along the lidar-frame direction `dir_lidar` between min and max range.
   std::optional<BeamHit> Cast(const BeamOrigin& origin, const Eigen::Vector3d& dir_lidar,
                               double min_range_m, double max_range_m) const;
+  // Cast(origins[i], dirs_lidar[i], 0, max_range_m) for every i, as packets.
+  void CastFan(const std::vector<BeamOrigin>& origins,
+               const std::vector<Eigen::Vector3d>& dirs_lidar, double max_range_m,
+               std::vector<std::optional<BeamHit>>* hits) const;
   double reflectivity(int geom_id) const { return reflectivity_[geom_id]; }
   double opacity(int geom_id) const { return opacity_[geom_id]; }
   bool has_vehicle() const { return vehicle_.has_value(); }
@@ -47,6 +51,10 @@ class SensedWorld {
   std::optional<RayScene> vehicle_;
   std::vector<double> reflectivity_;
   std::vector<double> opacity_;
+  // Scratch for CastFan.
+  mutable std::vector<Eigen::Vector3d> fan_origin_, fan_dir_;
+  mutable std::vector<double> fan_max_;
+  mutable std::vector<std::optional<RayHit>> fan_hit_;
 };
 
 }  // namespace nodlab::sensors

@@ -95,17 +95,58 @@ SensorStreams SensorRig::Drain() {
   return drained;
 }
 
+namespace {
+
+// The LiDAR's pose, in the world and on the airframe, composed exactly at one physics sample.
+struct LidarPoseSample {
+  double t_s;
+  Eigen::Quaterniond q_world_lidar, q_body_lidar;
+  Eigen::Vector3d p_world_lidar, p_body_lidar;
+};
+
+LidarPoseSample LidarPoseAt(const MotionSample& s, const LidarMount& mount) {
+  const Eigen::Isometry3d T_body_lidar = mount.BodyFromLidar(s.servo_angle_rad);
+  LidarPoseSample p;
+  p.t_s = s.t_s;
+  p.q_body_lidar = Eigen::Quaterniond(T_body_lidar.linear());
+  p.p_body_lidar = T_body_lidar.translation();
+  p.q_world_lidar = s.q_world_body * p.q_body_lidar;
+  p.p_world_lidar = s.q_world_body * p.p_body_lidar + s.p_world_body;
+  return p;
+}
+
+Eigen::Quaterniond Nlerp(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b, double w) {
+  const double sign = a.dot(b) < 0.0 ? -1.0 : 1.0;
+  Eigen::Quaterniond q;
+  q.coeffs() = (1.0 - w) * a.coeffs() + sign * w * b.coeffs();
+  return q.normalized();
+}
+
+}  // namespace
+
+// The LiDAR's pose is composed exactly at each physics sample and interpolated between them
+// (normalised quaternion and linear translation). Over one 1 ms step this differs from
+// interpolating the airframe and the servo separately by well under a micrometre at 10 m.
 void ScanOrigins(const MotionHistory& history, const LidarMount& mount, double t_start_s,
                  std::vector<BeamOrigin>* origins) {
+  const double t_end_s = t_start_s + (Utm30lx::kSteps - 1) * Utm30lx::kStepPeriodS;
+  std::vector<LidarPoseSample> poses;
+  for (const MotionSample& s : history.Bracket(t_start_s, t_end_s)) {
+    poses.push_back(LidarPoseAt(s, mount));
+  }
   origins->resize(Utm30lx::kSteps);
+  size_t after = 0;
   for (int i = 0; i < Utm30lx::kSteps; ++i) {
-    const MotionSample s = history.At(t_start_s + i * Utm30lx::kStepPeriodS);
+    const double t = t_start_s + i * Utm30lx::kStepPeriodS;
+    while (poses[after].t_s < t) ++after;
+    const LidarPoseSample& b = poses[after];
+    const LidarPoseSample& a = poses[after > 0 ? after - 1 : 0];
+    const double w = after > 0 ? (t - a.t_s) / (b.t_s - a.t_s) : 1.0;
     BeamOrigin& o = (*origins)[i];
-    o.T_body_lidar = mount.BodyFromLidar(s.servo_angle_rad);
-    Eigen::Isometry3d T_world_body = Eigen::Isometry3d::Identity();
-    T_world_body.linear() = s.q_world_body.toRotationMatrix();
-    T_world_body.translation() = s.p_world_body;
-    o.T_world_lidar = T_world_body * o.T_body_lidar;
+    o.T_world_lidar.linear() = Nlerp(a.q_world_lidar, b.q_world_lidar, w).toRotationMatrix();
+    o.T_world_lidar.translation() = a.p_world_lidar + w * (b.p_world_lidar - a.p_world_lidar);
+    o.T_body_lidar.linear() = Nlerp(a.q_body_lidar, b.q_body_lidar, w).toRotationMatrix();
+    o.T_body_lidar.translation() = a.p_body_lidar + w * (b.p_body_lidar - a.p_body_lidar);
   }
 }
 

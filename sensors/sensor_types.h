@@ -95,7 +95,12 @@ struct LidarMount {
   Eigen::Isometry3d T_hinge_lidar = Eigen::Isometry3d::Identity();
 
   Eigen::Isometry3d BodyFromLidar(double servo_angle_rad) const {
-    return T_body_hinge * Eigen::AngleAxisd(servo_angle_rad, axis_hinge) * T_hinge_lidar;
+    const Eigen::Matrix3d turn = Eigen::AngleAxisd(servo_angle_rad, axis_hinge).toRotationMatrix();
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = T_body_hinge.linear() * turn * T_hinge_lidar.linear();
+    T.translation() =
+        T_body_hinge.linear() * (turn * T_hinge_lidar.translation()) + T_body_hinge.translation();
+    return T;
   }
 };
 

@@ -36,7 +36,14 @@ bool NearEdge(const std::vector<std::optional<BeamHit>>& centre, int i, double g
 }  // namespace
 
 Utm30lxModel::Utm30lxModel(const LidarConfig& config, const SensedWorld* world, uint64_t seed)
-    : config_(config), world_(world), seed_(seed) {}
+    : config_(config),
+      world_(world),
+      seed_(seed),
+      min_cos_incidence_(config.grazing_dropout ? std::cos(config.max_incidence_rad) : 0.0) {
+  for (int i = 0; i < Utm30lx::kSteps; ++i) {
+    directions_.push_back(BeamDirection(Utm30lx::StepAngleRad(i)));
+  }
+}
 
 LidarScan Utm30lxModel::Scan(double t_start_s, uint64_t scan_index,
                              const std::vector<BeamOrigin>& origins) {
@@ -50,86 +57,100 @@ LidarScan Utm30lxModel::Scan(double t_start_s, uint64_t scan_index,
   scan.range_m.assign(Utm30lx::kSteps * scan.echo_count, 0.0f);
   scan.intensity.assign(Utm30lx::kSteps * scan.echo_count, 0u);
 
-  std::vector<std::optional<BeamHit>> centre(Utm30lx::kSteps);
+  // All centre rays at once, then each translucent hit decided in step order.
+  world_->CastFan(origins, directions_, config_.max_range_m, &centre_);
+  rays_cast_ += Utm30lx::kSteps;
   for (int i = 0; i < Utm30lx::kSteps; ++i) {
-    centre[i] = CastBeam(origins[i], Utm30lx::StepAngleRad(i), &rng);
+    centre_[i] = PassTranslucent(origins[i], directions_[i], centre_[i], &rng);
   }
   const bool footprint = config_.mixed_pixels || config_.multi_echo;
   for (int i = 0; i < Utm30lx::kSteps; ++i) {
-    std::vector<Echo> echoes;
-    if (footprint && NearEdge(centre, i, config_.edge_gap_m)) {
+    Echoes echoes;
+    if (footprint && NearEdge(centre_, i, config_.edge_gap_m)) {
       echoes = FootprintEchoes(origins[i], Utm30lx::StepAngleRad(i), &rng);
-    } else if (const std::optional<BeamHit>& hit = centre[i]) {
-      echoes.push_back({hit->range_m, hit->cos_incidence, world_->reflectivity(hit->geom_id), 1.0});
+    } else if (const std::optional<BeamHit>& hit = centre_[i]) {
+      echoes.echo[0] = {hit->range_m, hit->cos_incidence, world_->reflectivity(hit->geom_id), 1.0};
+      echoes.count = 1;
     }
     Report(echoes, i, &rng, &scan);
   }
   return scan;
 }
 
-// The first surface that stops the beam: a translucent geom stops it with the probability of its
-// opacity, else the beam goes on through it (its far side included) to whatever lies behind.
-std::optional<BeamHit> Utm30lxModel::CastBeam(const BeamOrigin& origin, double angle_rad,
+// The first surface that stops the beam.
+std::optional<BeamHit> Utm30lxModel::CastBeam(const BeamOrigin& origin, const Eigen::Vector3d& dir,
                                               std::mt19937_64* rng) {
-  const Eigen::Vector3d dir = BeamDirection(angle_rad);
-  double from_m = 0.0;
+  ++rays_cast_;
+  return PassTranslucent(origin, dir, world_->Cast(origin, dir, 0.0, config_.max_range_m), rng);
+}
+
+// A translucent geom stops the beam with the probability of its opacity, else the beam goes on
+// through it (its far side included) to whatever lies behind.
+std::optional<BeamHit> Utm30lxModel::PassTranslucent(const BeamOrigin& origin,
+                                                     const Eigen::Vector3d& dir,
+                                                     std::optional<BeamHit> hit,
+                                                     std::mt19937_64* rng) {
   int passed_geom = -1;
-  for (;;) {
-    ++rays_cast_;
-    std::optional<BeamHit> hit = world_->Cast(origin, dir, from_m, config_.max_range_m);
-    if (!hit || !config_.translucency) return hit;
+  while (hit && config_.translucency) {
     const double opacity = world_->opacity(hit->geom_id);
     if (hit->geom_id != passed_geom &&
         (opacity >= 1.0 || std::uniform_real_distribution<double>(0.0, 1.0)(*rng) < opacity)) {
       return hit;
     }
     passed_geom = hit->geom_id;
-    from_m = hit->range_m + 1e-6;
+    ++rays_cast_;
+    hit = world_->Cast(origin, dir, hit->range_m + 1e-6, config_.max_range_m);
   }
+  return hit;
 }
 
 // Three rays across the footprint (centre and both rims), grouped into surfaces nearest first. A surface's range is
 // that of the ray nearest the beam's centre, so a steep surface is not biased by its curvature
 // in range; rays at grazing incidence block the beam but return no light.
-std::vector<Utm30lxModel::Echo> Utm30lxModel::FootprintEchoes(const BeamOrigin& origin,
-                                                              double angle_rad,
-                                                              std::mt19937_64* rng) {
+Utm30lxModel::Echoes Utm30lxModel::FootprintEchoes(const BeamOrigin& origin, double angle_rad,
+                                                   std::mt19937_64* rng) {
   // Centre and rims: with the footprint one step wide, every edge between two steps falls within
   // the footprint of one of them.
   const double offset = config_.beam_width_rad / 2.0;
-  const double min_cos = config_.grazing_dropout ? std::cos(config_.max_incidence_rad) : 0.0;
   struct Part {
     BeamHit hit;
     int distance_from_centre;
   };
-  std::vector<Part> parts;
+  std::array<Part, 3> parts;
+  int n = 0;
   for (int k = -1; k <= 1; ++k) {
-    std::optional<BeamHit> hit = CastBeam(origin, angle_rad + k * offset, rng);
-    if (hit && hit->cos_incidence >= min_cos) parts.push_back({*hit, std::abs(k)});
+    std::optional<BeamHit> hit = CastBeam(origin, BeamDirection(angle_rad + k * offset), rng);
+    if (hit && hit->cos_incidence >= min_cos_incidence_) parts[n++] = {*hit, std::abs(k)};
   }
-  std::sort(parts.begin(), parts.end(),
-            [](const Part& a, const Part& b) { return a.hit.range_m < b.hit.range_m; });
-  std::vector<Echo> surfaces;
-  std::vector<int> best;  // distance from centre of the ray giving the surface's range
-  for (size_t k = 0; k < parts.size(); ++k) {
+  for (int a = 1; a < n; ++a) {  // nearest first
+    for (int b = a; b > 0 && parts[b].hit.range_m < parts[b - 1].hit.range_m; --b) {
+      std::swap(parts[b], parts[b - 1]);
+    }
+  }
+  Echoes surfaces;
+  std::array<int, 3> best{};  // distance from centre of the ray giving the surface's range
+  for (int k = 0; k < n; ++k) {
     const Part& p = parts[k];
     const bool same = k > 0 && (p.hit.geom_id == parts[k - 1].hit.geom_id ||
                                 p.hit.range_m - parts[k - 1].hit.range_m <= config_.edge_gap_m);
     if (!same) {
-      surfaces.push_back({p.hit.range_m, p.hit.cos_incidence,
-                          world_->reflectivity(p.hit.geom_id), 0.0});
-      best.push_back(p.distance_from_centre);
-    } else if (p.distance_from_centre < best.back()) {
-      surfaces.back().range_m = p.hit.range_m;
-      surfaces.back().cos_incidence = p.hit.cos_incidence;
-      best.back() = p.distance_from_centre;
+      surfaces.echo[surfaces.count] = {p.hit.range_m, p.hit.cos_incidence,
+                                       world_->reflectivity(p.hit.geom_id), 0.0};
+      best[surfaces.count++] = p.distance_from_centre;
     }
-    surfaces.back().fraction += 1.0 / 3.0;
+    Echo& s = surfaces.echo[surfaces.count - 1];
+    if (same && p.distance_from_centre < best[surfaces.count - 1]) {
+      s.range_m = p.hit.range_m;
+      s.cos_incidence = p.hit.cos_incidence;
+      best[surfaces.count - 1] = p.distance_from_centre;
+    }
+    s.fraction += 1.0 / 3.0;
   }
-  if (config_.multi_echo || surfaces.size() < 2) return surfaces;
+  if (config_.multi_echo || surfaces.count < 2) return surfaces;
   // One echo from several surfaces: the sensor reports a range between them.
   Echo mixed{0.0, 0.0, 0.0, 0.0};
-  for (const Echo& s : surfaces) {
+  for (int k = 0; k < surfaces.count; ++k) {
+    const Echo& s = surfaces.echo[k];
     const double w = s.fraction;
     mixed.range_m += w * s.range_m;
     mixed.cos_incidence += w * s.cos_incidence;
@@ -139,16 +160,19 @@ std::vector<Utm30lxModel::Echo> Utm30lxModel::FootprintEchoes(const BeamOrigin& 
   mixed.range_m /= mixed.fraction;
   mixed.cos_incidence /= mixed.fraction;
   mixed.reflectivity /= mixed.fraction;
-  return {mixed};
+  Echoes one;
+  one.echo[0] = mixed;
+  one.count = 1;
+  return one;
 }
 
-void Utm30lxModel::Report(const std::vector<Echo>& echoes, int step, std::mt19937_64* rng,
+void Utm30lxModel::Report(const Echoes& echoes, int step, std::mt19937_64* rng,
                           LidarScan* scan) {
-  const double min_cos = std::cos(config_.max_incidence_rad);
   int slot = 0;
-  for (const Echo& echo : echoes) {
+  for (int k = 0; k < echoes.count; ++k) {
+    const Echo& echo = echoes.echo[k];
     if (slot == scan->echo_count) break;
-    if (config_.grazing_dropout && echo.cos_incidence < min_cos) continue;
+    if (echo.cos_incidence < min_cos_incidence_) continue;
     double r = echo.range_m;
     if (config_.noise) {
       const double sigma = r <= config_.near_limit_m ? config_.sigma_near_m : config_.sigma_far_m;
@@ -165,7 +189,8 @@ void Utm30lxModel::Report(const std::vector<Echo>& echoes, int step, std::mt1993
 }
 
 uint32_t Utm30lxModel::Intensity(const Echo& echo) const {
-  const double falloff = 1.0 / (1.0 + std::pow(echo.range_m / config_.intensity_half_range_m, 2));
+  const double r = echo.range_m / config_.intensity_half_range_m;
+  const double falloff = 1.0 / (1.0 + r * r);
   const double value =
       config_.intensity_white * echo.reflectivity * echo.cos_incidence * echo.fraction * falloff;
   return static_cast<uint32_t>(std::clamp(std::lround(value), 0l, long{Utm30lx::kMaxIntensity}));

@@ -13,6 +13,7 @@
 // footprint; the spread of the three decides the mixed range or the echoes.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -73,16 +74,27 @@ class Utm30lxModel {
     double reflectivity;
     double fraction;  // of the footprint
   };
-  std::optional<BeamHit> CastBeam(const BeamOrigin& origin, double angle_rad, std::mt19937_64* rng);
-  std::vector<Echo> FootprintEchoes(const BeamOrigin& origin, double angle_rad,
-                                    std::mt19937_64* rng);
-  void Report(const std::vector<Echo>& echoes, int step, std::mt19937_64* rng, LidarScan* scan);
+  std::optional<BeamHit> CastBeam(const BeamOrigin& origin, const Eigen::Vector3d& dir_lidar,
+                                  std::mt19937_64* rng);
+  // Whether a translucent surface lets the beam through, and what it meets behind.
+  std::optional<BeamHit> PassTranslucent(const BeamOrigin& origin, const Eigen::Vector3d& dir_lidar,
+                                         std::optional<BeamHit> hit, std::mt19937_64* rng);
+  // At most one echo per footprint ray.
+  struct Echoes {
+    std::array<Echo, 3> echo;
+    int count = 0;
+  };
+  Echoes FootprintEchoes(const BeamOrigin& origin, double angle_rad, std::mt19937_64* rng);
+  void Report(const Echoes& echoes, int step, std::mt19937_64* rng, LidarScan* scan);
   uint32_t Intensity(const Echo& echo) const;
 
   LidarConfig config_;
   const SensedWorld* world_;
   uint64_t seed_;
   uint64_t rays_cast_ = 0;
+  double min_cos_incidence_;                    // 0 without grazing dropout
+  std::vector<Eigen::Vector3d> directions_;     // of each step, lidar frame
+  std::vector<std::optional<BeamHit>> centre_;  // reused per scan
 };
 
 }  // namespace nodlab::sensors

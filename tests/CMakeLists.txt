@@ -7,9 +7,11 @@ include(Catch)
 add_executable(nodlab_tests
   test_support.cc
   ray_scene_test.cc
+  reversal_vibration_test.cc
   config_schema_test.cc
   contact_culler_test.cc
   flight_test.cc
+  imu_model_test.cc
   rotor_mixer_test.cc
   run_cli_test.cc
   scan_timing_test.cc

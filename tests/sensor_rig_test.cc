@@ -34,6 +34,19 @@ sensors::SensorStreams Fly(cli::PreparedRun& run, double duration_s) {
   return all;
 }
 
+// Field by field, since a struct's padding bytes are not part of its value.
+bool SameImu(const std::vector<sensors::ImuSample>& a, const std::vector<sensors::ImuSample>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t k = 0; k < a.size(); ++k) {
+    if (a[k].t_s != b[k].t_s || a[k].gyro_radps != b[k].gyro_radps ||
+        a[k].accel_mps2 != b[k].accel_mps2 ||
+        a[k].q_world_body.coeffs() != b[k].q_world_body.coeffs()) {
+      return false;
+    }
+  }
+  return true;
+}
+
 template <typename T>
 bool SameBytes(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
@@ -181,9 +194,12 @@ TEST_CASE("scans, encoder and IMU streams are byte-identical for one seed", "[se
     CHECK(SameBytes(sa.scans[k].range_m, sb.scans[k].range_m));
     CHECK(sa.scans[k].intensity == sb.scans[k].intensity);
   }
-  CHECK(SameBytes(sa.servo, sb.servo));
-  REQUIRE(sa.imu.size() == sb.imu.size());
-  CHECK(std::memcmp(sa.imu.data(), sb.imu.data(), sa.imu.size() * sizeof(sensors::ImuSample)) == 0);
+  REQUIRE(sa.servo.size() == sb.servo.size());
+  for (size_t k = 0; k < sa.servo.size(); ++k) {
+    CHECK(sa.servo[k].t_s == sb.servo[k].t_s);
+    CHECK(sa.servo[k].position_tick == sb.servo[k].position_tick);
+  }
+  CHECK(SameImu(sa.imu, sb.imu));
   CHECK(sa.scans[20].range_m != sc.scans[20].range_m);
-  CHECK(std::memcmp(sa.imu.data(), sc.imu.data(), sa.imu.size() * sizeof(sensors::ImuSample)) != 0);
+  CHECK(!SameImu(sa.imu, sc.imu));
 }
