@@ -134,6 +134,7 @@ struct RayScene::Impl {
   std::vector<Vector3d> verts;
   std::vector<Eigen::Vector3i> faces;
   std::vector<int> face_geom;
+  std::vector<Vector3d> face_normal;  // unit, from the double vertices
   unsigned triangle_geom_id = RTC_INVALID_GEOMETRY_ID;
   // Indexed by Embree geometry id; null for the triangle geometry. Stable addresses for Embree.
   std::vector<std::unique_ptr<AnalyticGeom>> analytic;
@@ -184,6 +185,9 @@ void RayScene::Impl::AddGeom(const mjModel* m, int geom, const Matrix3d& R, cons
 }
 
 void RayScene::Impl::Commit() {
+  for (const Eigen::Vector3i& f : faces) {
+    face_normal.push_back((verts[f[1]] - verts[f[0]]).cross(verts[f[2]] - verts[f[0]]).normalized());
+  }
   if (!faces.empty()) {
     RTCGeometry eg = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(
@@ -208,10 +212,8 @@ void RayScene::Impl::Commit() {
 RayHit RayScene::Impl::Refine(unsigned geom_id, unsigned prim_id, float tfar, const Vector3d& Ng,
                               const Vector3d& o, const Vector3d& d) const {
   if (geom_id == triangle_geom_id) {
-    const Eigen::Vector3i& f = faces[prim_id];
-    const Vector3d& a = verts[f[0]];
-    const Vector3d n = (verts[f[1]] - a).cross(verts[f[2]] - a).normalized();
-    return RayHit{(a - o).dot(n) / d.dot(n), face_geom[prim_id], n};
+    const Vector3d& n = face_normal[prim_id];
+    return RayHit{(verts[faces[prim_id][0]] - o).dot(n) / d.dot(n), face_geom[prim_id], n};
   }
   const AnalyticGeom& g = *analytic[geom_id];
   if (const std::optional<LocalHit> hit = CastAnalytic(g, o, d)) {

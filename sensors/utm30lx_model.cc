@@ -48,7 +48,7 @@ Utm30lxModel::Utm30lxModel(const LidarConfig& config, const SensedWorld* world, 
 LidarScan Utm30lxModel::Scan(double t_start_s, uint64_t scan_index,
                              const std::vector<BeamOrigin>& origins) {
   assert(origins.size() == static_cast<size_t>(Utm30lx::kSteps));
-  std::mt19937_64 rng(SplitMix64(seed_ ^ SplitMix64(scan_index)));
+  ScanRandom rng(SplitMix64(seed_ ^ SplitMix64(scan_index)));
   LidarScan scan;
   scan.t_s = t_start_s;
   scan.timestamp_ms = static_cast<uint32_t>(static_cast<uint64_t>(std::floor(t_start_s * 1e3)) &
@@ -79,7 +79,7 @@ LidarScan Utm30lxModel::Scan(double t_start_s, uint64_t scan_index,
 
 // The first surface that stops the beam.
 std::optional<BeamHit> Utm30lxModel::CastBeam(const BeamOrigin& origin, const Eigen::Vector3d& dir,
-                                              std::mt19937_64* rng) {
+                                              ScanRandom* rng) {
   ++rays_cast_;
   return PassTranslucent(origin, dir, world_->Cast(origin, dir, 0.0, config_.max_range_m), rng);
 }
@@ -89,12 +89,12 @@ std::optional<BeamHit> Utm30lxModel::CastBeam(const BeamOrigin& origin, const Ei
 std::optional<BeamHit> Utm30lxModel::PassTranslucent(const BeamOrigin& origin,
                                                      const Eigen::Vector3d& dir,
                                                      std::optional<BeamHit> hit,
-                                                     std::mt19937_64* rng) {
+                                                     ScanRandom* rng) {
   int passed_geom = -1;
   while (hit && config_.translucency) {
     const double opacity = world_->opacity(hit->geom_id);
     if (hit->geom_id != passed_geom &&
-        (opacity >= 1.0 || std::uniform_real_distribution<double>(0.0, 1.0)(*rng) < opacity)) {
+        (opacity >= 1.0 || rng->Uniform() < opacity)) {
       return hit;
     }
     passed_geom = hit->geom_id;
@@ -108,7 +108,7 @@ std::optional<BeamHit> Utm30lxModel::PassTranslucent(const BeamOrigin& origin,
 // that of the ray nearest the beam's centre, so a steep surface is not biased by its curvature
 // in range; rays at grazing incidence block the beam but return no light.
 Utm30lxModel::Echoes Utm30lxModel::FootprintEchoes(const BeamOrigin& origin, double angle_rad,
-                                                   std::mt19937_64* rng) {
+                                                   ScanRandom* rng) {
   // Centre and rims: with the footprint one step wide, every edge between two steps falls within
   // the footprint of one of them.
   const double offset = config_.beam_width_rad / 2.0;
@@ -166,7 +166,7 @@ Utm30lxModel::Echoes Utm30lxModel::FootprintEchoes(const BeamOrigin& origin, dou
   return one;
 }
 
-void Utm30lxModel::Report(const Echoes& echoes, int step, std::mt19937_64* rng,
+void Utm30lxModel::Report(const Echoes& echoes, int step, ScanRandom* rng,
                           LidarScan* scan) {
   int slot = 0;
   for (int k = 0; k < echoes.count; ++k) {
@@ -176,7 +176,7 @@ void Utm30lxModel::Report(const Echoes& echoes, int step, std::mt19937_64* rng,
     double r = echo.range_m;
     if (config_.noise) {
       const double sigma = r <= config_.near_limit_m ? config_.sigma_near_m : config_.sigma_far_m;
-      r += sigma * std::normal_distribution<double>(0.0, 1.0)(*rng);
+      r += sigma * rng->Normal();
     }
     if (config_.quantise) r = std::round(r * 1e3) * 1e-3;
     if (r > config_.max_range_m) continue;

@@ -68,6 +68,16 @@ class Utm30lxModel {
   const LidarConfig& config() const { return config_; }
 
  private:
+  // One scan's random stream. The normal distribution is kept so it can hand out the second
+  // value of each pair it draws.
+  struct ScanRandom {
+    explicit ScanRandom(uint64_t seed) : engine(seed) {}
+    double Normal() { return normal(engine); }
+    double Uniform() { return uniform(engine); }
+    std::mt19937_64 engine;
+    std::normal_distribution<double> normal{0.0, 1.0};
+    std::uniform_real_distribution<double> uniform{0.0, 1.0};
+  };
   struct Echo {
     double range_m;
     double cos_incidence;
@@ -75,17 +85,17 @@ class Utm30lxModel {
     double fraction;  // of the footprint
   };
   std::optional<BeamHit> CastBeam(const BeamOrigin& origin, const Eigen::Vector3d& dir_lidar,
-                                  std::mt19937_64* rng);
+                                  ScanRandom* rng);
   // Whether a translucent surface lets the beam through, and what it meets behind.
   std::optional<BeamHit> PassTranslucent(const BeamOrigin& origin, const Eigen::Vector3d& dir_lidar,
-                                         std::optional<BeamHit> hit, std::mt19937_64* rng);
+                                         std::optional<BeamHit> hit, ScanRandom* rng);
   // At most one echo per footprint ray.
   struct Echoes {
     std::array<Echo, 3> echo;
     int count = 0;
   };
-  Echoes FootprintEchoes(const BeamOrigin& origin, double angle_rad, std::mt19937_64* rng);
-  void Report(const Echoes& echoes, int step, std::mt19937_64* rng, LidarScan* scan);
+  Echoes FootprintEchoes(const BeamOrigin& origin, double angle_rad, ScanRandom* rng);
+  void Report(const Echoes& echoes, int step, ScanRandom* rng, LidarScan* scan);
   uint32_t Intensity(const Echo& echo) const;
 
   LidarConfig config_;

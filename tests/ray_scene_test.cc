@@ -29,6 +29,7 @@ struct Agreement {
   int hits = 0;
   double worst_m = 0.0;
   int mismatched = 0;
+  int batch_differs = 0;
 };
 
 // mj_ray's answer, limited to the sensor's range.
@@ -87,11 +88,21 @@ Agreement CompareWorld(const std::string& world_file, int rays) {
   lo.z() = 0.05;
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vector3d> origins, dirs;
+  for (int i = 0; i < rays; ++i) {
+    origins.push_back(lo + (hi - lo).cwiseProduct(Vector3d(u(rng), u(rng), u(rng))));
+    dirs.push_back(RandomUnit(&rng));
+  }
+  // Packets answer as single rays do.
+  std::vector<std::optional<sensors::RayHit>> batch(rays);
+  const std::vector<double> max_range(rays, kMaxRangeM);
+  scene.CastBatch(origins.data(), dirs.data(), max_range.data(), rays, batch.data());
   Agreement a;
   for (int i = 0; i < rays; ++i) {
-    const Vector3d o = lo + (hi - lo).cwiseProduct(Vector3d(u(rng), u(rng), u(rng)));
-    const Vector3d dir = RandomUnit(&rng);
-    Compare(MujocoRay(m, d, o, dir, true, -1), scene.Cast(o, dir, 0.0, kMaxRangeM), &a);
+    const std::optional<sensors::RayHit> single = scene.Cast(origins[i], dirs[i], 0.0, kMaxRangeM);
+    Compare(MujocoRay(m, d, origins[i], dirs[i], true, -1), single, &a);
+    a.batch_differs += single.has_value() != batch[i].has_value() ||
+                       (single && std::abs(single->distance_m - batch[i]->distance_m) > 1e-9);
   }
   mj_deleteData(d);
   return a;
@@ -108,6 +119,7 @@ TEST_CASE("Embree agrees with mj_ray within 0.1 mm in every shipped world", "[se
     CHECK(a.mismatched == 0);
     CHECK(a.worst_m < 1e-4);
     CHECK(a.hits > a.rays / 4);
+    CHECK(a.batch_differs == 0);
   }
 }
 

@@ -56,10 +56,10 @@
       <geom name="uav_motor_rl" contype="0" conaffinity="0" type="cylinder" size="0.018 0.014" pos="-0.14 0.195 0.02" mass="0.070" rgba="0.6 0.6 0.65 1"/>
       <geom name="uav_motor_rr" contype="0" conaffinity="0" type="cylinder" size="0.018 0.014" pos="-0.14 -0.195 0.02" mass="0.070" rgba="0.6 0.6 0.65 1"/>
 
-      <geom name="uav_prop_fl_disc" contype="0" conaffinity="0" type="cylinder" size="0.1016 0.004" pos="0.14 0.195 0.045" mass="0.012" rgba="0.9 0.5 0.1 0.5"/>
-      <geom name="uav_prop_fr_disc" contype="0" conaffinity="0" type="cylinder" size="0.1016 0.004" pos="0.14 -0.195 0.045" mass="0.012" rgba="0.9 0.5 0.1 0.5"/>
-      <geom name="uav_prop_rl_disc" contype="0" conaffinity="0" type="cylinder" size="0.1016 0.004" pos="-0.14 0.195 0.045" mass="0.012" rgba="0.2 0.2 0.2 0.5"/>
-      <geom name="uav_prop_rr_disc" contype="0" conaffinity="0" type="cylinder" size="0.1016 0.004" pos="-0.14 -0.195 0.045" mass="0.012" rgba="0.2 0.2 0.2 0.5"/>
+      <geom name="uav_prop_fl_disc" contype="0" conaffinity="0" type="cylinder" size="0.1016 0.004" pos="0.14 0.195 0.045" mass="0.012" rgba="0.9 0.5 0.1 0.12"/>
+      <geom name="uav_prop_fr_disc" contype="0" conaffinity="0" type="cylinder" size="0.1016 0.004" pos="0.14 -0.195 0.045" mass="0.012" rgba="0.9 0.5 0.1 0.12"/>
+      <geom name="uav_prop_rl_disc" contype="0" conaffinity="0" type="cylinder" size="0.1016 0.004" pos="-0.14 0.195 0.045" mass="0.012" rgba="0.2 0.2 0.2 0.12"/>
+      <geom name="uav_prop_rr_disc" contype="0" conaffinity="0" type="cylinder" size="0.1016 0.004" pos="-0.14 -0.195 0.045" mass="0.012" rgba="0.2 0.2 0.2 0.12"/>
       <!-- Collision proxies of the prop discs: spheres collide analytically with boxes and planes
            (cylinders need MuJoCo's slow general solver); exact sideways, 0.1 m generous upward. -->
       <geom name="uav_prop_fl" type="sphere" size="0.1016" pos="0.14 0.195 0.045" mass="0" group="3" rgba="0 0 0 0"/>
