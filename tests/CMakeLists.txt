@@ -14,6 +14,7 @@ add_executable(nodlab_tests
   imu_model_test.cc
   rotor_mixer_test.cc
   run_cli_test.cc
+  scan_cli_test.cc
   scan_timing_test.cc
   sensor_rig_test.cc
   servo_motor_test.cc
