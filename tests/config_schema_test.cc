@@ -107,3 +107,17 @@ TEST_CASE("every key is documented with its type, range and default") {
   CHECK(keys >= 30);
   CHECK_THAT(reference, Contains("mission.speed_mps (number, [0.05, 5], default 1)"));
 }
+
+TEST_CASE("the README's scenario example is a valid scenario") {
+  const std::string readme = test::ReadFile(test::SourcePath("README.md"));
+  const size_t start = readme.find("```yaml\n");
+  REQUIRE(start != std::string::npos);
+  std::string yaml = readme.substr(start + 8, readme.find("```", start + 8) - start - 8);
+  const std::string world = "../sim/worlds/building_floor.xml";
+  REQUIRE(yaml.find(world) != std::string::npos);
+  yaml.replace(yaml.find(world), world.size(), test::SourcePath("sim/worlds/building_floor.xml"));
+  test::TempDir dir;
+  const scenario::Scenario s = scenario::LoadScenario(dir.Write("example.yaml", yaml), {});
+  CHECK(s.flight.mission.waypoints_m.size() == 3);
+  CHECK(s.sensors.imu.rate_hz == 150.0);
+}
