@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <algorithm>
 #include <map>
 
 #include "cli/prepared_run.h"
@@ -202,4 +203,27 @@ TEST_CASE("scans, encoder and IMU streams are byte-identical for one seed", "[se
   CHECK(SameImu(sa.imu, sb.imu));
   CHECK(sa.scans[20].range_m != sc.scans[20].range_m);
   CHECK(!SameImu(sa.imu, sc.imu));
+}
+
+TEST_CASE("on the turning mount the scan plane rolls about the beam's forward axis", "[sensors]") {
+  // Nodding turns the plane about the sensor's y axis, so the beam at +90 degrees (step 900)
+  // always looks sideways; turning about x swings that beam up and down instead. During the
+  // vertical climb from the room's centre the side wall stays put while floor and ceiling move.
+  // Between the 10th and 90th percentile, so a rare mixed pixel at the servo mount's edge does
+  // not count.
+  auto spread_of_step = [](const std::string& axis, int step) {
+    cli::PreparedRun run = RoomTurn({"servo.axis=" + axis, "lidar.noise=false"});
+    std::vector<float> ranges;
+    for (const sensors::LidarScan& scan : Fly(run, 2.5).scans) {
+      // Beyond the airframe's own parts (the servo mount, seen when nodded far down).
+      if (scan.t_s >= 0.5 && scan.Range(step) > 0.45f) ranges.push_back(scan.Range(step));
+    }
+    REQUIRE(ranges.size() > 40);
+    std::sort(ranges.begin(), ranges.end());
+    return ranges[ranges.size() * 9 / 10] - ranges[ranges.size() / 10];
+  };
+  const double nod_side = spread_of_step("nod", 900), turn_side = spread_of_step("turn", 900);
+  INFO("range spread of step 900: nod " << nod_side << " m, turn " << turn_side << " m");
+  CHECK(nod_side < 0.1);   // the wall beside the climbing vehicle
+  CHECK(turn_side > 1.0);  // ceiling, wall and floor in turn
 }

@@ -17,8 +17,8 @@
     4 landing legs                       15 g each  (+/-0.10, +/-0.13, -0.08)
     Hokuyo UTM-30LX-EW (datasheet 210 g) 210 g  nodding body, centre on the servo axis
     aluminium U-bracket (moves)          40 g   nodding body
-    Dynamixel AX-18A (datasheet 54.5 g)  55 g   (0.28, 0.062, -0.02), horn on the nod axis
-    ABS servo mount                      30 g   (0.25, 0.035, -0.02)
+    Dynamixel AX-18A (datasheet 54.5 g)  55 g   (0.28, 0.062, -0.03), horn on the nod axis
+    ABS servo mount                      30 g   (0.212, 0.062, -0.03), spine to servo, beside the LiDAR
     Pixhawk                              38 g   (0, 0, 0.01)
     Intel NUC board, shell removed      250 g   (-0.10, -0.010, 0.035)
     4S 5000 mAh LiPo                    530 g   (-0.1275, 0, -0.045)
@@ -77,8 +77,8 @@
       <geom name="uav_leg_rl" type="capsule" fromto="-0.10 0.13 -0.02 -0.10 0.13 -0.12" size="0.006" mass="0.015" rgba="0.3 0.3 0.3 1"/>
       <geom name="uav_leg_rr" type="capsule" fromto="-0.10 -0.13 -0.02 -0.10 -0.13 -0.12" size="0.006" mass="0.015" rgba="0.3 0.3 0.3 1"/>
 
-      <geom name="uav_servo" type="box" size="0.016 0.018 0.025" pos="0.28 0.062 -0.02" mass="0.055" rgba="0.1 0.1 0.1 1"/>
-      <geom name="uav_servo_mount" contype="0" conaffinity="0" type="box" size="0.03 0.012 0.02" pos="0.25 0.035 -0.02" mass="0.030" rgba="0.8 0.8 0.8 1"/>
+      <geom name="uav_servo" type="box" size="0.016 0.018 0.025" pos="0.28 0.062 -0.03" mass="0.055" rgba="0.1 0.1 0.1 1"/>
+      <geom name="uav_servo_mount" contype="0" conaffinity="0" type="box" size="0.052 0.012 0.02" pos="0.212 0.062 -0.03" mass="0.030" rgba="0.8 0.8 0.8 1"/>
       <geom name="uav_pixhawk" contype="0" conaffinity="0" type="box" size="0.04 0.025 0.008" pos="0 0 0.01" mass="0.038" rgba="0.9 0.9 0.9 1"/>
       <geom name="uav_nuc" contype="0" conaffinity="0" type="box" size="0.05 0.05 0.012" pos="-0.10 -0.010 0.035" mass="0.250" rgba="0.1 0.5 0.2 1"/>
       <geom name="uav_battery" type="box" size="0.075 0.023 0.018" pos="-0.1275 0 -0.045" mass="0.530" rgba="0.8 0.7 0.1 1"/>
@@ -98,8 +98,10 @@
                damping="0.0005" armature="0.002"/>
         <geom name="uav_lidar_body" type="box" size="0.030 0.030 0.0435" mass="0.210" rgba="0.95 0.55 0.1 1"/>
         <geom name="uav_lidar_bracket" contype="0" conaffinity="0" type="box" size="0.034 0.036 0.004" pos="0 0 -0.0475" mass="0.040" rgba="0.7 0.7 0.75 1"/>
-        <!-- Optical centre on the nod axis: the scan plane is this site's x-y plane. -->
-        <site name="uav_lidar_optical" pos="0 0 0" size="0.005"/>
+        <!-- Optical centre: the scan plane is this site's x-y plane. The window sits 23.5 mm above
+             the nod axis (20 mm below the housing's top), so with the LiDAR level the plane clears
+             the servo beside it, whose top is 15 mm above the axis. -->
+        <site name="uav_lidar_optical" pos="0 0 0.0235" size="0.005"/>
       </body>
     </body>
   </worldbody>
