@@ -1,6 +1,14 @@
-# The flight core. It must never link MuJoCo, Embree, OSMesa, the simulator or network code:
-# the same library runs on recorded logs and on the UAV. Only Eigen (and later PCL, nanoflann,
-# OctoMap) may be added here.
-add_library(nodlab_slam INTERFACE)
-target_include_directories(nodlab_slam INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(nodlab_slam INTERFACE Eigen3::Eigen)
+# The flight core: LOAM with the IMU compensator. It must never link MuJoCo, Embree, OSMesa, the
+# simulator or network code: the same library runs on recorded logs and on the UAV. Time comes
+# with the data; nothing here reads a clock.
+find_package(nanoflann REQUIRED)
+add_library(nodlab_slam
+  feature_extractor.cc
+  registration.cc
+  scan_line.cc
+  servo_track.cc
+  sweep_detector.cc
+)
+nodlab_target_options(nodlab_slam)
+target_link_libraries(nodlab_slam PUBLIC nodlab_sensor_types Eigen3::Eigen
+                      PRIVATE nanoflann::nanoflann)

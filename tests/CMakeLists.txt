@@ -7,6 +7,7 @@ include(Catch)
 add_executable(nodlab_tests
   test_support.cc
   ray_scene_test.cc
+  registration_test.cc
   reversal_vibration_test.cc
   config_schema_test.cc
   contact_culler_test.cc
@@ -27,7 +28,7 @@ nodlab_target_options(nodlab_tests)
 target_compile_definitions(nodlab_tests PRIVATE
   NODLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   NODLAB_BINARY="$<TARGET_FILE:nodlab>")
-target_link_libraries(nodlab_tests PRIVATE nodlab_cli_lib nodlab_scenario nodlab_sensors nodlab_sim
+target_link_libraries(nodlab_tests PRIVATE nodlab_cli_lib nodlab_scenario nodlab_sensors nodlab_slam nodlab_sim
                       nodlab_metrics Catch2::Catch2WithMain)
 add_dependencies(nodlab_tests nodlab)
 catch_discover_tests(nodlab_tests)

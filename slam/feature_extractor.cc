@@ -1,0 +1,112 @@
+#include "slam/feature_extractor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "sensors/sensor_types.h"
+
+namespace nodlab::slam {
+namespace {
+
+// Points in the scan plane, where eq. (1) is defined (the sensor's own frame).
+std::vector<Eigen::Vector2d> PlanePoints(const ScanLine& line) {
+  std::vector<Eigen::Vector2d> q;
+  q.reserve(line.points.size());
+  for (const ScanPoint& p : line.points) {
+    const double a = sensors::Utm30lx::StepAngleRad(p.step);
+    q.emplace_back(p.range_m * std::cos(a), p.range_m * std::sin(a));
+  }
+  return q;
+}
+
+// Eq. (1): c = |sum_j (X_i - X_j)| / (|S| |X_i|) over the window; -1 where the window is not one
+// continuous stretch of the scan.
+std::vector<float> Smoothness(const ScanLine& line, const std::vector<Eigen::Vector2d>& q,
+                              const FeatureConfig& c) {
+  const int n = static_cast<int>(q.size());
+  std::vector<float> s(n, -1.0f);
+  for (int i = c.half_window; i < n - c.half_window; ++i) {
+    bool continuous = true;
+    for (int j = i - c.half_window; j < i + c.half_window && continuous; ++j) {
+      continuous = line.points[j + 1].step - line.points[j].step <= c.max_step_gap;
+    }
+    if (!continuous) continue;
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (int j = i - c.half_window; j <= i + c.half_window; ++j) sum += q[i] - q[j];
+    s[i] = static_cast<float>(sum.norm() / (2 * c.half_window * q[i].norm()));
+  }
+  return s;
+}
+
+// Marks points LOAM will not pick: near-parallel surfaces and the far side of occlusions.
+std::vector<bool> Unreliable(const ScanLine& line, const FeatureConfig& c) {
+  const int n = static_cast<int>(line.points.size());
+  std::vector<bool> bad(n, false);
+  for (int i = 1; i + 1 < n; ++i) {
+    const double r = line.points[i].range_m;
+    const double prev = std::abs(r - line.points[i - 1].range_m);
+    const double next = std::abs(line.points[i + 1].range_m - r);
+    if (prev > c.parallel_ratio * r && next > c.parallel_ratio * r) bad[i] = true;
+  }
+  for (int i = 0; i + 1 < n; ++i) {
+    const double gap = line.points[i + 1].range_m - line.points[i].range_m;
+    if (std::abs(gap) <= c.occlusion_gap_m) continue;
+    // The farther side is the one that may be occluded.
+    if (gap > 0) {
+      for (int k = i + 1; k <= std::min(n - 1, i + c.half_window); ++k) bad[k] = true;
+    } else {
+      for (int k = std::max(0, i - c.half_window + 1); k <= i; ++k) bad[k] = true;
+    }
+  }
+  return bad;
+}
+
+void PickRegion(int begin, int end, const std::vector<float>& s, const FeatureConfig& c,
+                std::vector<bool>* picked, Features* f) {
+  std::vector<int> order(end - begin);
+  std::iota(order.begin(), order.end(), begin);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return s[a] > s[b]; });
+  const auto suppress = [&](int i) {
+    for (int k = std::max(begin, i - c.half_window); k < std::min(end, i + c.half_window + 1); ++k)
+      (*picked)[k] = true;
+  };
+  int edges = 0;
+  for (int i : order) {
+    if (edges >= c.less_sharp_per_region || s[i] <= c.edge_threshold) break;
+    if ((*picked)[i]) continue;
+    if (edges++ < c.sharp_per_region) f->sharp.push_back(i);
+    f->less_sharp.push_back(i);
+    suppress(i);
+  }
+  int planes = 0;
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    const int i = *it;
+    if (s[i] < 0.0f) continue;
+    if (planes >= c.less_flat_per_region || s[i] >= c.plane_threshold) break;
+    if ((*picked)[i]) continue;
+    if (planes++ < c.flat_per_region) f->flat.push_back(i);
+    f->less_flat.push_back(i);
+    suppress(i);
+  }
+}
+
+}  // namespace
+
+Features ExtractFeatures(const ScanLine& line, const FeatureConfig& config) {
+  Features f;
+  const std::vector<Eigen::Vector2d> q = PlanePoints(line);
+  f.smoothness = Smoothness(line, q, config);
+  const std::vector<bool> bad = Unreliable(line, config);
+  std::vector<bool> picked(q.size(), false);
+  for (size_t i = 0; i < q.size(); ++i) picked[i] = bad[i] || f.smoothness[i] < 0.0f;
+  const int n = static_cast<int>(q.size());
+  for (int r = 0; r < config.regions; ++r) {
+    PickRegion(n * r / config.regions, n * (r + 1) / config.regions, f.smoothness, config,
+               &picked, &f);
+  }
+  for (auto* v : {&f.sharp, &f.less_sharp, &f.flat, &f.less_flat}) std::sort(v->begin(), v->end());
+  return f;
+}
+
+}  // namespace nodlab::slam

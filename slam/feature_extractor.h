@@ -1,0 +1,46 @@
+// LOAM's feature points of one scan line (Zhang & Singh 2014, eq. (1) of the paper): the
+// smoothness c of each point over its neighbours on the line, then per sub-region the sharpest
+// points as edges and the smoothest as planar points. Odometry uses the few strongest; mapping
+// uses about ten times as many ("less sharp", "less flat").
+//
+// Unreliable points are never features: points whose neighbourhood spans a gap in the scan,
+// points on surfaces nearly parallel to the beam, and points on the far side of an occlusion
+// boundary, whose apparent edge moves with the viewpoint.
+#pragma once
+
+#include <vector>
+
+#include "slam/scan_line.h"
+
+namespace nodlab::slam {
+
+struct FeatureConfig {
+  // Neighbours on each side in the smoothness sum (LOAM: 5).
+  int half_window = 5;
+  // Sub-regions each scan line is split into (the paper: 4).
+  int regions = 4;
+  // Per region: edge and planar points for odometry (the paper: 2 and 4), and for mapping.
+  int sharp_per_region = 2;
+  int flat_per_region = 4;
+  int less_sharp_per_region = 20;
+  int less_flat_per_region = 40;
+  // Smoothness above which a point is an edge, below which planar.
+  double edge_threshold = 0.1;
+  double plane_threshold = 0.1;
+  // A range jump between neighbours larger than this is an occlusion boundary [m].
+  double occlusion_gap_m = 0.1;
+  // A point is on a surface nearly parallel to the beam when the range changes to both its
+  // neighbours by more than this fraction of its range.
+  double parallel_ratio = 0.02;
+  // Neighbours of a step must be within this many steps (no-return gaps break a surface).
+  int max_step_gap = 2;
+};
+
+struct Features {
+  std::vector<int> sharp, less_sharp, flat, less_flat;  // indices into ScanLine::points
+  std::vector<float> smoothness;                        // per point; < 0 where not computed
+};
+
+Features ExtractFeatures(const ScanLine& line, const FeatureConfig& config);
+
+}  // namespace nodlab::slam
