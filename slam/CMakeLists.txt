@@ -3,6 +3,7 @@
 # with the data; nothing here reads a clock.
 find_package(nanoflann REQUIRED)
 add_library(nodlab_slam
+  accel_filter.cc
   feature_extractor.cc
   registration.cc
   scan_line.cc

@@ -24,9 +24,12 @@ struct FeatureConfig {
   int flat_per_region = 4;
   int less_sharp_per_region = 20;
   int less_flat_per_region = 40;
-  // Smoothness above which a point is an edge, below which planar.
-  double edge_threshold = 0.1;
-  double plane_threshold = 0.1;
+  // Smoothness above which a point is an edge, below which planar. Eq. (1) is normalised by the
+  // range, so these are dimensionless: a right-angled corner seen at 0.25 degree steps scores
+  // about 0.01, a plane about 1e-4 plus range noise (about 1.05 sigma / r: 0.003 at 3 m for the
+  // UTM-30LX's 10 mm). LOAM's 0.1 is for its unnormalised squared sum.
+  double edge_threshold = 0.005;
+  double plane_threshold = 0.005;
   // A range jump between neighbours larger than this is an occlusion boundary [m].
   double occlusion_gap_m = 0.1;
   // A point is on a surface nearly parallel to the beam when the range changes to both its

@@ -9,6 +9,7 @@ add_executable(nodlab_tests
   ray_scene_test.cc
   registration_test.cc
   reversal_vibration_test.cc
+  accel_filter_test.cc
   config_schema_test.cc
   contact_culler_test.cc
   flight_test.cc
@@ -19,6 +20,7 @@ add_executable(nodlab_tests
   scan_timing_test.cc
   sensor_rig_test.cc
   servo_motor_test.cc
+  slam_frontend_test.cc
   trajectory_test.cc
   utm30lx_model_test.cc
   vehicle_test.cc

@@ -1,0 +1,126 @@
+// The SLAM front end on synthetic data with known answers: sweep boundaries found in a quantised,
+// jittery encoder stream; the servo angle interpolated at the latch instants; scan lines built
+// on the airframe without its own parts; and eq. (1)'s smoothness picking the corners of a room.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "slam/feature_extractor.h"
+#include "slam/scan_line.h"
+#include "slam/servo_track.h"
+#include "slam/sweep_detector.h"
+
+using namespace nodlab;
+using sensors::Ax18a;
+using sensors::Utm30lx;
+
+namespace {
+
+// The nod as the servo moves it: a triangle wave between +-90 deg, one sweep per second,
+// starting level and rising.
+double NodAngle(double t) {
+  const double phase = std::fmod(t + 0.5, 2.0);  // 0 at -90 deg, rising
+  const double tri = phase < 1.0 ? phase : 2.0 - phase;
+  return (tri - 0.5) * M_PI;
+}
+
+uint16_t Tick(double angle, double jitter_ticks, std::mt19937_64* rng) {
+  std::normal_distribution<double> n(0.0, jitter_ticks);
+  const long t = Ax18a::kCentreTick + std::lround(angle / Ax18a::kRadPerTick + n(*rng));
+  return static_cast<uint16_t>(std::clamp(t, 0l, 1023l));
+}
+
+}  // namespace
+
+TEST_CASE("sweeps are found at the servo's reversals in a quantised jittery stream", "[slam]") {
+  std::mt19937_64 rng(4);
+  slam::SweepDetector detector(3 * Ax18a::kRadPerTick);
+  slam::ServoTrack track(0.002);
+  std::vector<double> reversals;
+  for (int k = 0; k <= 1000; ++k) {  // 10 s at 100 Hz
+    const double latch = 0.01 * k;
+    sensors::ServoSample s{latch + 0.002, Tick(NodAngle(latch), 0.5, &rng)};
+    REQUIRE(track.Add(s));
+    if (auto t = detector.Add(latch, Ax18a::TickToRad(s.position_tick))) reversals.push_back(*t);
+  }
+  // Reversals at 0.5, 1.5, ..., 9.5 s.
+  REQUIRE(reversals.size() == 10);
+  for (size_t i = 0; i < reversals.size(); ++i) {
+    INFO("reversal " << i << " at " << reversals[i]);
+    CHECK(reversals[i] == Approx(0.5 + i).margin(0.015));
+  }
+  // The track places samples at their latch instant: mid-sweep it follows the true angle to
+  // about a tick.
+  CHECK(track.AngleAt(9.253) == Approx(NodAngle(9.253)).margin(2 * Ax18a::kRadPerTick));
+  CHECK(!track.Add({5.0, 512}));  // out of order
+}
+
+TEST_CASE("scan lines place returns on the airframe frame and drop the airframe itself",
+          "[slam]") {
+  sensors::LidarMount mount;
+  mount.T_body_hinge.translation() = Eigen::Vector3d(0.28, 0, -0.02);
+  mount.T_hinge_lidar.translation() = Eigen::Vector3d(0, 0, 0.02);
+  slam::ServoTrack track(0.0);
+  for (int k = 0; k < 10; ++k) track.Add({0.01 * k, Ax18a::kCentreTick});  // level
+  sensors::LidarScan scan;
+  scan.t_s = 0.01;
+  scan.range_m.assign(Utm30lx::kSteps, 2.0f);
+  scan.intensity.assign(Utm30lx::kSteps, 100u);
+  scan.range_m[540] = 0.0f;    // no return
+  scan.range_m[1000] = 0.25f;  // behind-left, on a prop
+  const auto line = slam::AssembleScanLine(scan, track, mount, slam::AssemblyConfig{});
+  REQUIRE(line.has_value());
+  CHECK(line->points.size() == Utm30lx::kSteps - 2);
+  const slam::ScanPoint& ahead = line->points[539];  // step 539, just right of ahead
+  CHECK(ahead.step == 539);
+  CHECK(ahead.p_body.x() == Approx(0.28 + 2.0 * std::cos(Utm30lx::StepAngleRad(539))));
+  CHECK(ahead.p_body.z() == Approx(0.0).margin(1e-12));
+  CHECK(ahead.t_s == Approx(0.01 + 539 * Utm30lx::kStepPeriodS));
+  sensors::LidarScan late = scan;
+  late.t_s = 0.085;  // its last step is beyond the encoder samples so far
+  CHECK(!slam::AssembleScanLine(late, track, mount, slam::AssemblyConfig{}).has_value());
+}
+
+TEST_CASE("eq. (1) smoothness picks the corners of a box room as edges", "[slam]") {
+  // A level scan from inside a 6 m x 4 m room, sensor at (0.5, 0.3): corners at known angles.
+  slam::ScanLine line;
+  const double x0 = 0.5, y0 = 0.3, hx = 3.0, hy = 2.0;
+  for (int i = 0; i < Utm30lx::kSteps; ++i) {
+    const double a = Utm30lx::StepAngleRad(i);
+    const double dx = std::cos(a), dy = std::sin(a);
+    double t = 1e9;
+    if (dx > 0) t = std::min(t, (hx - x0) / dx);
+    if (dx < 0) t = std::min(t, (-hx - x0) / dx);
+    if (dy > 0) t = std::min(t, (hy - y0) / dy);
+    if (dy < 0) t = std::min(t, (-hy - y0) / dy);
+    slam::ScanPoint p;
+    p.step = i;
+    p.range_m = static_cast<float>(t);
+    p.p_body = Eigen::Vector3d(x0 + t * dx, y0 + t * dy, 0);
+    line.points.push_back(p);
+  }
+  const slam::Features f = slam::ExtractFeatures(line, slam::FeatureConfig{});
+  // The two front corners, within the 270 degree field.
+  const double corner_angles[] = {std::atan2(hy - y0, hx - x0), std::atan2(-hy - y0, hx - x0)};
+  for (double corner : corner_angles) {
+    const int step = Utm30lx::kFrontStep + static_cast<int>(std::lround(corner / Utm30lx::kStepAngleRad));
+    bool found = false;
+    for (int i : f.sharp) found |= std::abs(line.points[i].step - step) <= 1;
+    INFO("corner at step " << step << ", smoothness " << f.smoothness[step]);
+    CHECK(found);
+  }
+  // Every sharp point is at a corner; every flat point is far from one.
+  for (int i : f.sharp) {
+    const Eigen::Vector3d& p = line.points[i].p_body;
+    const bool corner = std::abs(std::abs(p.x()) - hx) < 0.05 && std::abs(std::abs(p.y()) - hy) < 0.05;
+    CHECK(corner);
+  }
+  for (int i : f.flat) {
+    const Eigen::Vector3d& p = line.points[i].p_body;
+    CHECK(std::min(std::abs(std::abs(p.x()) - hx), std::abs(std::abs(p.y()) - hy)) < 1e-6);
+    CHECK(std::hypot(std::abs(p.x()) - hx, std::abs(p.y()) - hy) > 0.05);
+  }
+  CHECK(f.flat.size() == 4u * 4u);
+  CHECK(f.less_flat.size() > 100u);
+}
