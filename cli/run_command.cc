@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/prepared_run.h"
+#include "cli/slam_session.h"
 #include "metrics/tum_trajectory.h"
 
 namespace nodlab::cli {
@@ -124,13 +125,17 @@ int RunScenario(const RunOptions& options) {
     ground_truth.Write(sim.time_s(), pose.p_world_m, pose.q_world_body);
   };
   record();
+  std::unique_ptr<SlamSession> slam;
+  if (run.scenario.slam_enabled) slam = std::make_unique<SlamSession>(run.scenario, sim, out);
   while (sim.running()) {
     sim.Step();
     if (sim.step_count() % decimation == 0) record();
+    if (slam) slam->Observe(sim);
     progress.Update(sim.time_s());
   }
   progress.Finish();
   ground_truth.Close();
+  if (slam) slam->Finish(out.string());
   const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   WriteText(out / "flight.json", FlightJson(sim).dump(2) + "\n");
   // Wall-clock figures differ from run to run: kept apart from the byte-identical files.

@@ -71,6 +71,29 @@ void BindImu(ConfigSchema* c, sensors::ImuConfig* i, sensors::VibrationConfig* v
             "burst peak per rad/s of servo rate change at a reversal [m/s^2 per rad/s]");
 }
 
+void BindSlam(ConfigSchema* c, Scenario* s) {
+  slam::SlamConfig& k = s->slam;
+  c->Flag("slam.enabled", &s->slam_enabled, "run LOAM on the sensors and write estimate.tum");
+  c->Flag("slam.imu", &k.use_imu, "use the IMU compensator at all (false: LOAM alone)");
+  c->Flag("slam.imu_orientation", &k.imu.orientation,
+          "compensator part (i): IMU attitude de-skews rotation within each sweep");
+  c->Flag("slam.imu_acceleration", &k.imu.acceleration,
+          "compensator part (ii): integrated acceleration removes translational distortion");
+  c->Choice("slam.accel_filter", &s->slam_accel_filter, {"none", "highpass", "notch"},
+            "compensator part (iii): accelerometer filter against the reversal vibration");
+  c->Number("slam.highpass_cutoff_hz", &k.imu.filter.highpass_cutoff_hz, 0.05, 70.0,
+            "cut-off of the 2nd-order Butterworth high-pass [Hz]");
+  c->Number("slam.notch_hz", &k.imu.filter.notch_frequency_hz, 0.05, 70.0,
+            "notch frequency, normally the sweep rate [Hz]");
+  c->Number("slam.notch_q", &k.imu.filter.notch_q, 0.1, 100.0, "quality factor of the notch");
+  c->Number("slam.imu_time_offset_s", &k.imu.time_offset_s, -1.0, 1.0,
+            "added to IMU timestamps to put them on the LiDAR's clock [s]");
+  c->Number("slam.encoder_latency_s", &k.encoder_latency_s, 0.0, 0.1,
+            "encoder latch-to-receipt latency the SLAM assumes [s]");
+  c->Integer("slam.scans_per_odometry", &s->slam_scans_per_odometry, 1, 1000,
+             "odometry runs every this many scans, and at each sweep's end");
+}
+
 void BindSensors(ConfigSchema* c, sensors::SensorConfig* s) {
   BindLidar(c, &s->lidar);
   c->Flag("lidar.sees_airframe", &s->lidar_sees_airframe,
@@ -144,6 +167,7 @@ ConfigSchema Bind(Scenario* s) {
            "servo axis: nod (pitch, the paper's rig) or turn (about the beam's forward axis, "
            "LOAM's rig)");
   BindSensors(&c, &s->sensors);
+  BindSlam(&c, s);
 
   c.Number("output.ground_truth_rate_hz", &s->output.ground_truth_rate_hz, 1.0, 10000.0,
            "rate of ground_truth.tum [Hz]; must divide the physics rate");
@@ -212,6 +236,17 @@ std::string ScenarioKeyReference() {
   s.world = "sim/worlds/building_floor.xml";
   s.vehicle = "sim/uav_hframe/hframe.xml";
   return Bind(&s).Reference();
+}
+
+slam::SlamConfig ResolvedSlamConfig(const Scenario& scenario) {
+  slam::SlamConfig c = scenario.slam;
+  c.scans_per_odometry = static_cast<int>(scenario.slam_scans_per_odometry);
+  c.imu.filter.sample_rate_hz = scenario.sensors.imu.rate_hz;
+  const std::string& f = scenario.slam_accel_filter;
+  c.imu.filter.kind = f == "none"    ? slam::AccelFilterKind::kNone
+                      : f == "notch" ? slam::AccelFilterKind::kNotch
+                                     : slam::AccelFilterKind::kHighPass;
+  return c;
 }
 
 std::string OriginOf(const Scenario& scenario, const std::string& key) {

@@ -9,6 +9,7 @@
 
 #include "scenarios/config_schema.h"
 #include "sensors/sensor_rig.h"
+#include "slam/loam.h"
 #include "sim/simulation.h"
 
 namespace nodlab::scenario {
@@ -31,6 +32,13 @@ struct Scenario {
   // "nod" or "turn": the servo's axis on the airframe.
   std::string servo_axis = "nod";
   sensors::SensorConfig sensors;
+  // Run the SLAM core on the sensors' data and write estimate.tum.
+  bool slam_enabled = true;
+  // "none", "highpass" or "notch": the compensator's accelerometer filter (its sample rate is
+  // the IMU's).
+  std::string slam_accel_filter = "highpass";
+  uint64_t slam_scans_per_odometry = 10;
+  slam::SlamConfig slam;
   OutputConfig output;
 
   // Where each key's value came from ("file:line", "--set"), for later error messages.
@@ -55,6 +63,9 @@ std::string ScenarioToYaml(const Scenario& scenario);
 
 // One entry per key: type, range, default and meaning.
 std::string ScenarioKeyReference();
+
+// The SLAM configuration with the choices that other keys imply filled in.
+slam::SlamConfig ResolvedSlamConfig(const Scenario& scenario);
 
 // The origin of a key's value, or the scenario file when it kept its default.
 std::string OriginOf(const Scenario& scenario, const std::string& key);

@@ -5,10 +5,16 @@ find_package(nanoflann REQUIRED)
 add_library(nodlab_slam
   accel_filter.cc
   feature_extractor.cc
+  imu_compensator.cc
+  kd_tree.cc
+  lidar_mapping.cc
+  lidar_odometry.cc
+  loam.cc
   registration.cc
   scan_line.cc
   servo_track.cc
   sweep_detector.cc
+  voxel_map.cc
 )
 nodlab_target_options(nodlab_slam)
 target_link_libraries(nodlab_slam PUBLIC nodlab_sensor_types Eigen3::Eigen

@@ -25,8 +25,13 @@ Cell CellOf(const Eigen::Vector3d& p, double cell_m) {
           long(std::floor(p.z() / cell_m))};
 }
 
-// What the map stores of a point.
-Eigen::Vector3d Stored(const Eigen::Vector3d& p) { return p.cast<float>().cast<double>(); }
+// What the map stores of a point. Through volatile floats because GCC 12.2's -O2 SLP vectorizer
+// folds a double -> float -> double round trip of two lanes into nothing (a miscompile, gone with
+// -fno-tree-slp-vectorize), which would make the expectation skip the rounding.
+Eigen::Vector3d Stored(const Eigen::Vector3d& p) {
+  volatile float stored[3] = {float(p.x()), float(p.y()), float(p.z())};
+  return {stored[0], stored[1], stored[2]};
+}
 
 struct Kept {
   Eigen::Vector3d p;
@@ -166,8 +171,8 @@ TEST_CASE("PointsNear returns exactly the points of the selected cubes in order"
     CHECK(got.size() == expected.size());
     const long at = FirstDifference(got, expected);
     if (at >= 0 && at < long(std::min(got.size(), expected.size()))) {
-      UNSCOPED_INFO(std::setprecision(17) << "got " << got[at].transpose() << " expected "
-                                           << expected[at].transpose());
+      UNSCOPED_INFO(std::setprecision(17)
+                    << "got " << got[at].transpose() << " expected " << expected[at].transpose());
     }
     CHECK(at == -1);
   }

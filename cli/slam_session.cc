@@ -1,0 +1,70 @@
+#include "cli/slam_session.h"
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+namespace nodlab::cli {
+namespace {
+
+slam::Pose3 BodyPose(const sim::Simulation& sim) {
+  const sim::BodyPose pose = sim.body_pose();
+  slam::Pose3 T = slam::Pose3::Identity();
+  T.linear() = pose.q_world_body.toRotationMatrix();
+  T.translation() = pose.p_world_m;
+  return T;
+}
+
+}  // namespace
+
+SlamSession::SlamSession(const scenario::Scenario& scenario, const sim::Simulation& sim,
+                         const std::string& out_dir)
+    : rig_(sim, scenario.sensors, scenario.seed),
+      // The estimate starts from the take-off pose, so it shares ground_truth.tum's frame.
+      loam_(std::make_unique<slam::Loam>(scenario::ResolvedSlamConfig(scenario), rig_.mount(),
+                                         BodyPose(sim))),
+      estimate_(out_dir + "/estimate.tum") {
+  Write({{sim.time_s(), BodyPose(sim)}});
+}
+
+void SlamSession::Observe(const sim::Simulation& sim) {
+  rig_.Observe(sim);
+  sensors::SensorStreams streams = rig_.Drain();
+  for (const sensors::ImuSample& s : streams.imu) loam_->AddImu(s);
+  for (const sensors::ServoSample& s : streams.servo) loam_->AddServo(s);
+  for (const sensors::LidarScan& s : streams.scans) loam_->AddScan(s);
+  Write(loam_->TakePoses());
+}
+
+void SlamSession::Write(const std::vector<slam::PoseEstimate>& poses) {
+  for (const slam::PoseEstimate& p : poses) {
+    if (p.t_s <= written_until_s_) continue;  // TUM files go forward in time
+    estimate_.Write(p.t_s, p.T_world_body.translation(),
+                    Eigen::Quaterniond(p.T_world_body.linear()));
+    written_until_s_ = p.t_s;
+  }
+}
+
+void SlamSession::Finish(const std::string& out_dir) {
+  loam_->Finish();
+  Write(loam_->TakePoses());
+  estimate_.Close();
+  const slam::SlamStats& st = loam_->stats();
+  nlohmann::json events = nlohmann::json::array();
+  for (const slam::SlamEvent& e : loam_->events()) events.push_back({{"t_s", e.t_s}, {"what", e.what}});
+  const nlohmann::json j = {{"scans", st.scans},
+                            {"sweeps", st.sweeps},
+                            {"odometry_runs", st.odometry_runs},
+                            {"odometry_degenerate", st.odometry_degenerate},
+                            {"odometry_unmatched", st.odometry_unmatched},
+                            {"mapping_degenerate", st.mapping_degenerate},
+                            {"mapping_unregistered", st.mapping_unregistered},
+                            {"map_edge_points", loam_->mapping().edge_map().size()},
+                            {"map_plane_points", loam_->mapping().plane_map().size()},
+                            {"events", events}};
+  std::ofstream out(out_dir + "/slam.json");
+  out << j.dump(2) << "\n";
+  if (!out) throw std::runtime_error(out_dir + "/slam.json: write failed");
+}
+
+}  // namespace nodlab::cli

@@ -1,0 +1,39 @@
+// The SLAM core attached to a run: the sensor rig's streams go into LOAM as they are measured,
+// the estimate is streamed to estimate.tum, and slam.json records what the core counted and
+// logged. In lockstep, mapping runs synchronously, so every file but timing.json is the same
+// from run to run.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "metrics/tum_trajectory.h"
+#include "scenarios/scenario.h"
+#include "sensors/sensor_rig.h"
+#include "sim/simulation.h"
+#include "slam/loam.h"
+
+namespace nodlab::cli {
+
+class SlamSession {
+ public:
+  // Attaches to a simulation that has not stepped yet; writes out_dir/estimate.tum.
+  SlamSession(const scenario::Scenario& scenario, const sim::Simulation& sim,
+              const std::string& out_dir);
+
+  void Observe(const sim::Simulation& sim);
+  // Ends the last sweep, closes estimate.tum and writes slam.json.
+  void Finish(const std::string& out_dir);
+  const slam::Loam& loam() const { return *loam_; }
+  const sensors::SensorRig& rig() const { return rig_; }
+
+ private:
+  void Write(const std::vector<slam::PoseEstimate>& poses);
+
+  sensors::SensorRig rig_;
+  std::unique_ptr<slam::Loam> loam_;
+  metrics::TumWriter estimate_;
+  double written_until_s_ = -1.0;
+};
+
+}  // namespace nodlab::cli

@@ -1,0 +1,104 @@
+#include "slam/imu_compensator.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "slam/registration.h"
+
+namespace nodlab::slam {
+namespace {
+
+Pose3 Interpolate(const Pose3& a, const Pose3& b, double w) {
+  Pose3 T = Pose3::Identity();
+  T.linear() = Eigen::Quaterniond(a.linear()).slerp(w, Eigen::Quaterniond(b.linear()))
+                   .toRotationMatrix();
+  T.translation() = a.translation() + w * (b.translation() - a.translation());
+  return T;
+}
+
+}  // namespace
+
+ImuSweep::ImuSweep(double t0_s, double t1_s, std::vector<double> t_s, std::vector<Pose3> motion)
+    : t0_s_(t0_s), t1_s_(t1_s), t_s_(std::move(t_s)), motion_(std::move(motion)) {
+  end_ = MotionAt(t1_s);
+}
+
+Pose3 ImuSweep::MotionAt(double t_s) const {
+  if (t_s_.empty()) return Pose3::Identity();
+  if (t_s <= t_s_.front()) return motion_.front();
+  if (t_s >= t_s_.back()) return motion_.back();
+  const size_t k = std::upper_bound(t_s_.begin(), t_s_.end(), t_s) - t_s_.begin();
+  const double w = (t_s - t_s_[k - 1]) / (t_s_[k] - t_s_[k - 1]);
+  return Interpolate(motion_[k - 1], motion_[k], w);
+}
+
+Pose3 ImuSweep::DeviationAt(double t_s) const {
+  if (t_s_.empty()) return Pose3::Identity();
+  const double s = (t_s - t0_s_) / (t1_s_ - t0_s_);
+  return MotionToPose(PoseToMotion(end_), s).inverse() * MotionAt(t_s);
+}
+
+ImuCompensator::ImuCompensator(const ImuCompensatorConfig& config)
+    : config_(config), filter_(config.filter) {}
+
+void ImuCompensator::Add(const sensors::ImuSample& sample) {
+  const double t = sample.t_s + config_.time_offset_s;
+  if (!samples_.empty() && t <= samples_.back().t_s) return;
+  samples_.push_back({t, sample.q_world_body, filter_.Filter(sample.accel_mps2)});
+}
+
+bool ImuCompensator::Covers(double t_s) const {
+  return samples_.size() >= 2 && t_s >= samples_.front().t_s && t_s <= samples_.back().t_s;
+}
+
+ImuCompensator::Sample ImuCompensator::At(double t_s) const {
+  const auto after = std::lower_bound(samples_.begin(), samples_.end(), t_s,
+                                      [](const Sample& s, double t) { return s.t_s < t; });
+  if (after == samples_.begin()) return *after;
+  const Sample& a = *(after - 1);
+  const double w = (t_s - a.t_s) / (after->t_s - a.t_s);
+  return {t_s, a.q_world_body.slerp(w, after->q_world_body),
+          a.accel_mps2 + w * (after->accel_mps2 - a.accel_mps2)};
+}
+
+// Integrates from t0 with zero velocity (it cancels out of the deviation): attitude from the
+// autopilot's estimate, position twice from the acceleration in the body-at-t0 frame.
+ImuSweep ImuCompensator::Sweep(double t0_s, double t1_s) const {
+  assert(Covers(t0_s) && Covers(t1_s));
+  if (!config_.orientation && !config_.acceleration) return ImuSweep();
+  std::vector<double> times{t0_s};
+  for (const Sample& s : samples_) {
+    if (s.t_s > t0_s && s.t_s < t1_s) times.push_back(s.t_s);
+  }
+  times.push_back(t1_s);
+  const Sample first = At(t0_s);
+  const Eigen::Quaterniond q0_inv = first.q_world_body.conjugate();
+  const bool gravity_in = config_.filter.kind != AccelFilterKind::kHighPass;
+  const Eigen::Vector3d g0 = q0_inv * Eigen::Vector3d(0, 0, -config_.gravity_mps2);
+  std::vector<Pose3> motion;
+  Eigen::Vector3d v = Eigen::Vector3d::Zero(), p = Eigen::Vector3d::Zero();
+  Eigen::Vector3d a_prev = Eigen::Vector3d::Zero();
+  for (size_t k = 0; k < times.size(); ++k) {
+    const Sample s = At(times[k]);
+    const Eigen::Quaterniond q_rel = q0_inv * s.q_world_body;
+    Eigen::Vector3d a = q_rel * s.accel_mps2 + (gravity_in ? g0 : Eigen::Vector3d::Zero());
+    if (k > 0) {
+      const double dt = times[k] - times[k - 1];
+      p += v * dt + (a_prev / 3.0 + a / 6.0) * dt * dt;  // exact for linear acceleration
+      v += 0.5 * (a_prev + a) * dt;
+    }
+    a_prev = a;
+    Pose3 T = Pose3::Identity();
+    if (config_.orientation) T.linear() = q_rel.toRotationMatrix();
+    if (config_.acceleration) T.translation() = p;
+    motion.push_back(T);
+  }
+  return ImuSweep(t0_s, t1_s, std::move(times), std::move(motion));
+}
+
+void ImuCompensator::DropBefore(double t_s) {
+  while (samples_.size() > 2 && samples_[1].t_s <= t_s) samples_.pop_front();
+}
+
+}  // namespace nodlab::slam

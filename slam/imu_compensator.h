@@ -1,0 +1,81 @@
+// The paper's IMU compensator (section IV): within a sweep, the IMU says how the airframe moved
+// between the constant-velocity poses that LOAM's linear interpolation assumes.
+//  (i)   orientation: the IMU's attitude de-skews rotation point by point;
+//  (ii)  acceleration: twice-integrated acceleration removes translational distortion;
+//  (iii) the accelerometer is filtered first against the servo-reversal vibration (a high-pass
+//        as in the paper, a notch at the sweep frequency, or nothing).
+// Each part is switchable for ablation. The compensator gives, for a sweep [t0, t1], the
+// deviation D(t) = L(s)^-1 M(t) of the IMU motion M(t) (body at t -> body at t0) from its own
+// linear interpolation L(s), s = (t - t0) / (t1 - t0); the odometry then de-skews a point seen
+// at t as T(s x) D(t) p. The unknown velocity at t0 cancels out of D, so none is needed.
+#pragma once
+
+#include <deque>
+#include <optional>
+#include <vector>
+
+#include "sensors/sensor_types.h"
+#include "slam/accel_filter.h"
+#include "slam/frames.h"
+
+namespace nodlab::slam {
+
+struct ImuCompensatorConfig {
+  bool orientation = true;   // (i)
+  bool acceleration = true;  // (ii)
+  AccelFilterConfig filter;  // (iii): kind none, high-pass (default, the paper's) or notch
+  // Added to IMU timestamps to put them on the LiDAR's clock [s].
+  double time_offset_s = 0.0;
+  // Gravity in the world frame, removed when the filter leaves it in (none, notch) [m/s^2].
+  double gravity_mps2 = 9.81;
+};
+
+// The IMU's view of one sweep.
+class ImuSweep {
+ public:
+  // Identity everywhere: the compensator is off.
+  ImuSweep() = default;
+  ImuSweep(double t0_s, double t1_s, std::vector<double> t_s, std::vector<Pose3> motion);
+
+  // The body's motion from t0 to t: maps body-at-t coordinates to body-at-t0 coordinates.
+  Pose3 MotionAt(double t_s) const;
+  // D(t), the deviation from linear interpolation of the sweep's own end-to-end motion.
+  Pose3 DeviationAt(double t_s) const;
+  // The IMU's end-to-end motion, a prior for the odometry.
+  const Pose3& end_motion() const { return end_; }
+  bool active() const { return !t_s_.empty(); }
+
+ private:
+  double t0_s_ = 0.0, t1_s_ = 1.0;
+  std::vector<double> t_s_;
+  std::vector<Pose3> motion_;
+  Pose3 end_ = Pose3::Identity();
+};
+
+class ImuCompensator {
+ public:
+  explicit ImuCompensator(const ImuCompensatorConfig& config);
+
+  // Samples in time order (LiDAR clock after the offset). Filtering is causal, as on the UAV.
+  void Add(const sensors::ImuSample& sample);
+  bool Covers(double t_s) const;
+  // The IMU's view of [t0, t1]; both must be covered.
+  ImuSweep Sweep(double t0_s, double t1_s) const;
+  // Forgets samples no longer needed for times >= t_s.
+  void DropBefore(double t_s);
+  const ImuCompensatorConfig& config() const { return config_; }
+
+ private:
+  struct Sample {
+    double t_s;
+    Eigen::Quaterniond q_world_body;
+    Eigen::Vector3d accel_mps2;  // filtered specific force, body frame
+  };
+  Sample At(double t_s) const;
+
+  ImuCompensatorConfig config_;
+  AccelFilter filter_;
+  std::deque<Sample> samples_;
+};
+
+}  // namespace nodlab::slam

@@ -1,0 +1,102 @@
+#include "slam/lidar_odometry.h"
+
+#include <cmath>
+#include <cstdlib>
+
+namespace nodlab::slam {
+namespace {
+
+double Fraction(double t, double t0, double t1) { return t1 > t0 ? (t - t0) / (t1 - t0) : 1.0; }
+
+// The point with the IMU's deviation from constant velocity taken out, ready for T(s x).
+Eigen::Vector3d Deskewed(const FeaturePoint& f, const ImuSweep& imu) {
+  return imu.active() ? imu.DeviationAt(f.t_s) * f.p_body : f.p_body;
+}
+
+}  // namespace
+
+void LidarOdometry::SetReference(const ProjectedSweep& reference) {
+  edge_tree_ = KdTree(reference.edges);
+  plane_tree_ = KdTree(reference.planes);
+  edge_lines_ = reference.edge_lines;
+  plane_lines_ = reference.plane_lines;
+}
+
+std::vector<Correspondence> LidarOdometry::Match(const SweepFeatures& current, const ImuSweep& imu,
+                                                 double t0_s, double t_s, const Vector6d& x,
+                                                 OdometryReport* report) const {
+  std::vector<Correspondence> cs;
+  std::vector<int> idx;
+  std::vector<double> d2;
+  const double max2 = config_.max_match_distance_m * config_.max_match_distance_m;
+  const auto neighbouring = [&](int a, int b) {
+    return a != b && std::abs(a - b) <= config_.neighbour_lines;
+  };
+  for (const FeaturePoint& f : current.sharp) {
+    const double s = Fraction(f.t_s, t0_s, t_s);
+    const Eigen::Vector3d p = Deskewed(f, imu);
+    const int n = edge_tree_.Nearest(ApplyMotion(x, s, p), config_.candidates, &idx, &d2);
+    if (n < 2 || d2[0] > max2) continue;
+    const int line_j = edge_lines_[idx[0]];
+    for (int k = 1; k < n && d2[k] <= max2; ++k) {
+      if (!neighbouring(edge_lines_[idx[k]], line_j)) continue;
+      cs.push_back(LineThrough(p, s, edge_tree_.points()[idx[0]], edge_tree_.points()[idx[k]]));
+      ++report->edge_matches;
+      break;
+    }
+  }
+  for (const FeaturePoint& f : current.flat) {
+    const double s = Fraction(f.t_s, t0_s, t_s);
+    const Eigen::Vector3d p = Deskewed(f, imu);
+    const int n = plane_tree_.Nearest(ApplyMotion(x, s, p), config_.candidates, &idx, &d2);
+    if (n < 3 || d2[0] > max2) continue;
+    const int line_j = plane_lines_[idx[0]];
+    int l = -1, m = -1;
+    for (int k = 1; k < n && d2[k] <= max2 && (l < 0 || m < 0); ++k) {
+      const int line = plane_lines_[idx[k]];
+      if (l < 0 && line == line_j) l = idx[k];
+      if (m < 0 && neighbouring(line, line_j)) m = idx[k];
+    }
+    if (l < 0 || m < 0) continue;
+    const auto& pts = plane_tree_.points();
+    const Eigen::Vector3d& j = pts[idx[0]];
+    if ((j - pts[l]).cross(j - pts[m]).norm() < 1e-4) continue;  // collinear
+    cs.push_back(PlaneThrough(p, s, j, pts[l], pts[m]));
+    ++report->plane_matches;
+  }
+  return cs;
+}
+
+Vector6d LidarOdometry::Estimate(const SweepFeatures& current, const ImuSweep& imu, double t0_s,
+                                 double t_s, const Vector6d& x0, OdometryReport* report) const {
+  OdometryReport r;
+  Vector6d x = x0;
+  for (int round = 0; round < config_.rounds; ++round) {
+    r = OdometryReport{};
+    const std::vector<Correspondence> cs = Match(current, imu, t0_s, t_s, x, &r);
+    if (cs.size() < 10) break;
+    x = SolveLm(cs, x, config_.lm, &r.lm);
+  }
+  if (report) *report = r;
+  return x;
+}
+
+ProjectedSweep ProjectToEnd(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s,
+                            double t1_s, const Vector6d& x) {
+  const Pose3 end_inverse = MotionToPose(x).inverse();
+  const auto project = [&](const FeaturePoint& f) {
+    return end_inverse * ApplyMotion(x, Fraction(f.t_s, t0_s, t1_s), Deskewed(f, imu));
+  };
+  ProjectedSweep out;
+  for (const FeaturePoint& f : sweep.less_sharp) {
+    out.edges.push_back(project(f));
+    out.edge_lines.push_back(f.line);
+  }
+  for (const FeaturePoint& f : sweep.less_flat) {
+    out.planes.push_back(project(f));
+    out.plane_lines.push_back(f.line);
+  }
+  return out;
+}
+
+}  // namespace nodlab::slam

@@ -1,0 +1,79 @@
+// LOAM's LiDAR odometry (section II.C of the paper): the feature points of the current sweep,
+// received so far, are matched to the previous sweep projected to its end, which is this
+// sweep's start; the motion over [t0, t] is solved by Levenberg-Marquardt with each point's share
+// interpolated in time. At the sweep's end its points are projected to the end time and become
+// the next sweep's reference, and the mapping's input.
+#pragma once
+
+#include <vector>
+
+#include "slam/imu_compensator.h"
+#include "slam/kd_tree.h"
+#include "slam/registration.h"
+
+namespace nodlab::slam {
+
+struct FeaturePoint {
+  Eigen::Vector3d p_body;  // at the point's own instant
+  double t_s = 0.0;
+  int line = 0;            // scan-line number, consecutive in time
+};
+
+struct SweepFeatures {
+  std::vector<FeaturePoint> sharp, less_sharp, flat, less_flat;
+  void Clear() { sharp.clear(), less_sharp.clear(), flat.clear(), less_flat.clear(); }
+};
+
+// A sweep's features de-skewed into the body frame at one instant.
+struct ProjectedSweep {
+  std::vector<Eigen::Vector3d> edges, planes;
+  std::vector<int> edge_lines, plane_lines;
+};
+
+struct OdometryConfig {
+  // Match-and-solve rounds per estimate (correspondences are found again in each).
+  int rounds = 4;
+  // Nearest candidates searched for j, l and m.
+  int candidates = 20;
+  // Scan lines apart that still count as neighbouring lines.
+  int neighbour_lines = 3;
+  // Farthest a correspondence may be [m].
+  double max_match_distance_m = 1.0;
+  LmConfig lm;
+};
+
+struct OdometryReport {
+  int edge_matches = 0;
+  int plane_matches = 0;
+  LmReport lm;
+};
+
+class LidarOdometry {
+ public:
+  explicit LidarOdometry(const OdometryConfig& config) : config_(config) {}
+
+  // The previous sweep, projected to this sweep's start.
+  void SetReference(const ProjectedSweep& reference);
+  bool has_reference() const { return edge_tree_.size() + plane_tree_.size() > 0; }
+
+  // The motion x over [t0_s, t_s] (body at t -> body at t0) from the current sweep's sharp and
+  // flat points, starting from x0.
+  Vector6d Estimate(const SweepFeatures& current, const ImuSweep& imu, double t0_s, double t_s,
+                    const Vector6d& x0, OdometryReport* report) const;
+
+ private:
+  std::vector<Correspondence> Match(const SweepFeatures& current, const ImuSweep& imu,
+                                    double t0_s, double t_s, const Vector6d& x,
+                                    OdometryReport* report) const;
+
+  OdometryConfig config_;
+  KdTree edge_tree_, plane_tree_;
+  std::vector<int> edge_lines_, plane_lines_;
+};
+
+// Each less-sharp and less-flat point moved to the body frame at t1_s, the end of [t0_s, t1_s]
+// whose motion is x: T(x)^-1 T(s x) D(t) p.
+ProjectedSweep ProjectToEnd(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s,
+                            double t1_s, const Vector6d& x);
+
+}  // namespace nodlab::slam

@@ -1,0 +1,172 @@
+#include "slam/loam.h"
+
+#include <cstdio>
+
+namespace nodlab::slam {
+namespace {
+
+std::string Format(const char* fmt, double a, double b = 0.0) {
+  char text[160];
+  std::snprintf(text, sizeof(text), fmt, a, b);
+  return text;
+}
+
+}  // namespace
+
+Loam::Loam(const SlamConfig& config, const sensors::LidarMount& mount,
+           const Pose3& T_world_body_start)
+    : config_(config),
+      mount_(mount),
+      servo_(config.encoder_latency_s),
+      detector_(config.reversal_hysteresis_rad),
+      imu_(config.imu),
+      odometry_(config.odometry),
+      mapping_(config.mapping),
+      T_world_sweep_start_(T_world_body_start) {}
+
+void Loam::AddImu(const sensors::ImuSample& sample) {
+  imu_.Add(sample);
+  Process();
+}
+
+void Loam::AddServo(const sensors::ServoSample& sample) {
+  if (!servo_.Add(sample)) return;
+  const double latched_s = sample.t_s - config_.encoder_latency_s;
+  if (auto reversal = detector_.Add(latched_s, sensors::Ax18a::TickToRad(sample.position_tick))) {
+    reversals_.push_back(*reversal);
+  }
+  Process();
+}
+
+void Loam::AddScan(const sensors::LidarScan& scan) {
+  pending_.push_back(scan);
+  Process();
+}
+
+bool Loam::Ready(const sensors::LidarScan& scan) const {
+  const double end_s = scan.StepTime(scan.step_count() - 1);
+  if (servo_.latest_s() < end_s + config_.reversal_certainty_s) return false;
+  return !config_.use_imu || imu_.Covers(end_s);
+}
+
+void Loam::Process() {
+  while (!pending_.empty() && Ready(pending_.front())) {
+    const sensors::LidarScan scan = std::move(pending_.front());
+    pending_.pop_front();
+    ++stats_.scans;
+    const double mid_s = scan.StepTime(scan.step_count() / 2);
+    while (!reversals_.empty() && reversals_.front() <= mid_s) {
+      if (sweep_open_) FinishSweep(reversals_.front());
+      sweep_open_ = true;
+      sweep_t0_s_ = reversals_.front();
+      reversals_.pop_front();
+    }
+    if (!sweep_open_) {
+      sweep_open_ = true;
+      sweep_t0_s_ = scan.t_s;
+    }
+    if (std::optional<ScanLine> line = AssembleScanLine(scan, servo_, mount_, config_.assembly)) {
+      AddLine(*line);
+    }
+  }
+}
+
+void Loam::AddLine(const ScanLine& line) {
+  const Features f = ExtractFeatures(line, config_.features);
+  const int id = next_line_++;
+  const auto add = [&](const std::vector<int>& indices, std::vector<FeaturePoint>* out) {
+    for (int i : indices) out->push_back({line.points[i].p_body, line.points[i].t_s, id});
+  };
+  add(f.sharp, &sweep_.sharp);
+  add(f.less_sharp, &sweep_.less_sharp);
+  add(f.flat, &sweep_.flat);
+  add(f.less_flat, &sweep_.less_flat);
+  last_line_end_s_ = line.points.empty() ? line.t_s : line.points.back().t_s;
+  if (++lines_in_sweep_ % config_.scans_per_odometry == 0) RunOdometry(last_line_end_s_);
+}
+
+ImuSweep Loam::ImuFor(double t0_s, double t1_s) const {
+  if (!config_.use_imu || !imu_.Covers(t0_s) || !imu_.Covers(t1_s)) return ImuSweep();
+  return imu_.Sweep(t0_s, t1_s);
+}
+
+// Constant velocity from the latest estimate, with the IMU's rotation when it has one.
+Vector6d Loam::Guess(double t_s, const ImuSweep& imu) const {
+  Vector6d x;
+  if (partial_t_s_ > sweep_t0_s_) {
+    x = partial_ * (t_s - sweep_t0_s_) / (partial_t_s_ - sweep_t0_s_);
+  } else {
+    x = last_motion_ * (t_s - sweep_t0_s_) / last_duration_s_;
+  }
+  if (imu.active() && config_.imu.orientation) x.head<3>() = PoseToMotion(imu.end_motion()).head<3>();
+  return x;
+}
+
+void Loam::RunOdometry(double t_s) {
+  if (!odometry_.has_reference() || t_s <= sweep_t0_s_) return;
+  const ImuSweep imu = ImuFor(sweep_t0_s_, t_s);
+  OdometryReport report;
+  const Vector6d guess = Guess(t_s, imu);
+  Vector6d x = odometry_.Estimate(sweep_, imu, sweep_t0_s_, t_s, guess, &report);
+  ++stats_.odometry_runs;
+  if (report.edge_matches + report.plane_matches < 10) {
+    ++stats_.odometry_unmatched;
+    Log(t_s, Format("odometry: %.0f correspondences, motion prior kept", report.plane_matches +
+                                                                           report.edge_matches));
+    x = guess;
+  } else if (report.lm.degenerate_directions > 0) {
+    ++stats_.odometry_degenerate;
+    Log(t_s, Format("odometry: %.0f degenerate directions left to the prior",
+                    report.lm.degenerate_directions));
+  }
+  partial_ = x;
+  partial_t_s_ = t_s;
+  poses_.push_back({t_s, T_world_sweep_start_ * MotionToPose(x)});
+}
+
+void Loam::FinishSweep(double t1_s) {
+  if (t1_s <= sweep_t0_s_) return;
+  RunOdometry(t1_s);
+  const Vector6d x = odometry_.has_reference() ? partial_ : Guess(t1_s, ImuFor(sweep_t0_s_, t1_s));
+  const ImuSweep imu = ImuFor(sweep_t0_s_, t1_s);
+  const ProjectedSweep projected = ProjectToEnd(sweep_, imu, sweep_t0_s_, t1_s, x);
+  odometry_.SetReference(projected);
+  MappingReport report;
+  const Pose3 prior = T_world_sweep_start_ * MotionToPose(x);
+  const Pose3 T_end = mapping_.Register(projected, prior, &report);
+  ++stats_.sweeps;
+  if (!report.registered && stats_.sweeps > 1) {
+    ++stats_.mapping_unregistered;
+    Log(t1_s, Format("mapping: %.0f correspondences, odometry pose kept",
+                     report.edge_matches + report.plane_matches));
+  } else if (report.lm.degenerate_directions > 0) {
+    ++stats_.mapping_degenerate;
+    Log(t1_s, Format("mapping: %.0f degenerate directions left to the odometry",
+                     report.lm.degenerate_directions));
+  }
+  if (!poses_.empty() && poses_.back().t_s == t1_s) poses_.pop_back();
+  poses_.push_back({t1_s, T_end});
+  // The next sweep starts where this one ended, in the body frame at t1.
+  last_motion_ = x;
+  last_duration_s_ = t1_s - sweep_t0_s_;
+  T_world_sweep_start_ = T_end;
+  partial_.setZero();
+  partial_t_s_ = t1_s;
+  sweep_.Clear();
+  lines_in_sweep_ = 0;
+  servo_.DropBefore(t1_s - 1.0);
+  imu_.DropBefore(t1_s - 1.0);
+}
+
+void Loam::Finish() {
+  if (sweep_open_) FinishSweep(last_line_end_s_);
+  sweep_open_ = false;
+}
+
+std::vector<PoseEstimate> Loam::TakePoses() {
+  std::vector<PoseEstimate> out = std::move(poses_);
+  poses_.clear();
+  return out;
+}
+
+}  // namespace nodlab::slam

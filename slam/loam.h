@@ -1,0 +1,125 @@
+// LOAM for the nodding UTM-30LX with the paper's IMU compensator, fed with the sensors' own data
+// (scans with per-step time, encoder samples, IMU samples) and giving poses and a map. It reads
+// no clock and knows nothing of the simulator: the same object runs in the lockstep loop, on a
+// recorded log and in flight.
+//
+// Pipeline, in the order data flows: encoder samples -> servo track and sweep boundaries (the
+// servo's reversals); each scan -> a scan line of 3D points on the airframe -> eq. (1) features;
+// every few scan lines -> odometry over the sweep so far; at each sweep's end -> final odometry,
+// de-skew to the end, mapping against the map around the vehicle. Poses come out at the odometry
+// rate as the mapping pose composed with the odometry since (LOAM's transform maintenance).
+//
+// Lockstep determinism: mapping runs synchronously at each sweep's end, so results never depend
+// on thread timing.
+#pragma once
+
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "sensors/sensor_types.h"
+#include "slam/feature_extractor.h"
+#include "slam/frames.h"
+#include "slam/imu_compensator.h"
+#include "slam/lidar_mapping.h"
+#include "slam/lidar_odometry.h"
+#include "slam/scan_line.h"
+#include "slam/servo_track.h"
+#include "slam/sweep_detector.h"
+
+namespace nodlab::slam {
+
+struct SlamConfig {
+  AssemblyConfig assembly;
+  FeatureConfig features;
+  OdometryConfig odometry;
+  MappingConfig mapping;
+  ImuCompensatorConfig imu;
+  // Use the IMU compensator at all; false is LOAM alone (constant-velocity de-skew).
+  bool use_imu = true;
+  // The encoder's latch-to-receipt latency, as configured on the UAV [s].
+  double encoder_latency_s = 0.002;
+  // How far the servo must come back from an extreme to count as a reversal [rad] (3 ticks).
+  double reversal_hysteresis_rad = 3.0 * sensors::Ax18a::kRadPerTick;
+  // A scan is processed only once the encoder has run this far past it, so a reversal before
+  // it is known for certain [s].
+  double reversal_certainty_s = 0.05;
+  // Odometry runs every this many scan lines (10 = 4 Hz at 40 scans/s), and at each sweep's end.
+  int scans_per_odometry = 10;
+};
+
+struct PoseEstimate {
+  double t_s = 0.0;
+  Pose3 T_world_body = Pose3::Identity();
+};
+
+// Something that went wrong, with its time; the pose carried on from the motion prior.
+struct SlamEvent {
+  double t_s = 0.0;
+  std::string what;
+};
+
+struct SlamStats {
+  int scans = 0;
+  int sweeps = 0;
+  int odometry_runs = 0;
+  int odometry_degenerate = 0;   // solved with a direction left to the prior
+  int odometry_unmatched = 0;    // too few correspondences: the prior was kept
+  int mapping_degenerate = 0;
+  int mapping_unregistered = 0;  // too few correspondences: the odometry pose was kept
+};
+
+class Loam {
+ public:
+  Loam(const SlamConfig& config, const sensors::LidarMount& mount, const Pose3& T_world_body_start);
+
+  void AddImu(const sensors::ImuSample& sample);
+  void AddServo(const sensors::ServoSample& sample);
+  void AddScan(const sensors::LidarScan& scan);
+  // Ends the current sweep with what it has (end of the log or flight).
+  void Finish();
+
+  std::vector<PoseEstimate> TakePoses();
+  const std::vector<SlamEvent>& events() const { return events_; }
+  const SlamStats& stats() const { return stats_; }
+  const LidarMapping& mapping() const { return mapping_; }
+
+ private:
+  void Process();
+  bool Ready(const sensors::LidarScan& scan) const;
+  void AddLine(const ScanLine& line);
+  void RunOdometry(double t_s);
+  void FinishSweep(double t1_s);
+  ImuSweep ImuFor(double t0_s, double t1_s) const;
+  Vector6d Guess(double t_s, const ImuSweep& imu) const;
+  void Log(double t_s, const std::string& what) { events_.push_back({t_s, what}); }
+
+  SlamConfig config_;
+  sensors::LidarMount mount_;
+  ServoTrack servo_;
+  SweepDetector detector_;
+  ImuCompensator imu_;
+  LidarOdometry odometry_;
+  LidarMapping mapping_;
+
+  std::deque<sensors::LidarScan> pending_;
+  std::deque<double> reversals_;
+  SweepFeatures sweep_;
+  bool sweep_open_ = false;
+  double sweep_t0_s_ = 0.0;
+  double last_line_end_s_ = 0.0;
+  int lines_in_sweep_ = 0;
+  int next_line_ = 0;
+  // The last sweep's motion and duration: the constant-velocity prior.
+  Vector6d last_motion_ = Vector6d::Zero();
+  double last_duration_s_ = 1.0;
+  Vector6d partial_ = Vector6d::Zero();  // latest odometry within the sweep
+  double partial_t_s_ = 0.0;
+  Pose3 T_world_sweep_start_;  // mapping pose of the body at the sweep's start
+
+  std::vector<PoseEstimate> poses_;
+  std::vector<SlamEvent> events_;
+  SlamStats stats_;
+};
+
+}  // namespace nodlab::slam
