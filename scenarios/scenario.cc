@@ -90,6 +90,8 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
             "added to IMU timestamps to put them on the LiDAR's clock [s]");
   c->Number("slam.encoder_latency_s", &k.encoder_latency_s, 0.0, 0.1,
             "encoder latch-to-receipt latency the SLAM assumes [s]");
+  c->Number("slam.mapping_start_prior", &k.mapping.start_prior_weight, 0.0, 10.0,
+            "how firmly a sweep's start stays at the previous sweep's end, per correspondence");
   c->Integer("slam.scans_per_odometry", &s->slam_scans_per_odometry, 1, 1000,
              "odometry runs every this many scans, and at each sweep's end");
 }

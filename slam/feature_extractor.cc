@@ -62,8 +62,11 @@ std::vector<bool> Unreliable(const ScanLine& line, const FeatureConfig& c) {
   return bad;
 }
 
-void PickRegion(int begin, int end, const std::vector<float>& s, const FeatureConfig& c,
-                std::vector<bool>* picked, Features* f) {
+void PickRegion(const ScanLine& line, int begin, int end, const std::vector<float>& s,
+                const FeatureConfig& c, std::vector<bool>* picked, Features* f) {
+  const auto noise = [&](int i) { return 1.05 * c.range_sigma_m / line.points[i].range_m; };
+  const auto edge_at = [&](int i) { return c.edge_threshold + c.edge_noise_factor * noise(i); };
+  const auto plane_at = [&](int i) { return c.plane_threshold + c.plane_noise_factor * noise(i); };
   std::vector<int> order(end - begin);
   std::iota(order.begin(), order.end(), begin);
   std::sort(order.begin(), order.end(), [&](int a, int b) { return s[a] > s[b]; });
@@ -74,7 +77,7 @@ void PickRegion(int begin, int end, const std::vector<float>& s, const FeatureCo
   int edges = 0;
   for (int i : order) {
     if (edges >= c.less_sharp_per_region || s[i] <= c.edge_threshold) break;
-    if ((*picked)[i]) continue;
+    if ((*picked)[i] || s[i] <= edge_at(i)) continue;
     if (edges++ < c.sharp_per_region) f->sharp.push_back(i);
     f->less_sharp.push_back(i);
     suppress(i);
@@ -83,8 +86,8 @@ void PickRegion(int begin, int end, const std::vector<float>& s, const FeatureCo
   for (auto it = order.rbegin(); it != order.rend(); ++it) {
     const int i = *it;
     if (s[i] < 0.0f) continue;
-    if (planes >= c.less_flat_per_region || s[i] >= c.plane_threshold) break;
-    if ((*picked)[i]) continue;
+    if (planes >= c.less_flat_per_region) break;
+    if ((*picked)[i] || s[i] >= plane_at(i)) continue;
     if (planes++ < c.flat_per_region) f->flat.push_back(i);
     f->less_flat.push_back(i);
     suppress(i);
@@ -102,7 +105,7 @@ Features ExtractFeatures(const ScanLine& line, const FeatureConfig& config) {
   for (size_t i = 0; i < q.size(); ++i) picked[i] = bad[i] || f.smoothness[i] < 0.0f;
   const int n = static_cast<int>(q.size());
   for (int r = 0; r < config.regions; ++r) {
-    PickRegion(n * r / config.regions, n * (r + 1) / config.regions, f.smoothness, config,
+    PickRegion(line, n * r / config.regions, n * (r + 1) / config.regions, f.smoothness, config,
                &picked, &f);
   }
   for (auto* v : {&f.sharp, &f.less_sharp, &f.flat, &f.less_flat}) std::sort(v->begin(), v->end());

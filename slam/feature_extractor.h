@@ -30,6 +30,12 @@ struct FeatureConfig {
   // UTM-30LX's 10 mm). LOAM's 0.1 is for its unnormalised squared sum.
   double edge_threshold = 0.005;
   double plane_threshold = 0.005;
+  // Range noise makes a plane look curved: its smoothness is about 1.05 sigma / r. The
+  // thresholds are raised by these multiples of that, so noise at short range makes neither
+  // false edges nor hides true planes. sigma is the sensor's range noise [m].
+  double range_sigma_m = 0.01;
+  double edge_noise_factor = 3.0;
+  double plane_noise_factor = 2.5;
   // A range jump between neighbours larger than this is an occlusion boundary [m].
   double occlusion_gap_m = 0.1;
   // A point is on a surface nearly parallel to the beam when the range changes to both its

@@ -32,77 +32,98 @@ Neighbourhood Analyse(const KdTree& tree, const std::vector<int>& idx, int n) {
 LidarMapping::LidarMapping(const MappingConfig& config)
     : config_(config), edge_map_(config.edge_map), plane_map_(config.plane_map) {}
 
-std::vector<Correspondence> LidarMapping::Match(const ProjectedSweep& sweep,
-                                                const Pose3& T_world_body, const KdTree& edges,
-                                                const KdTree& planes,
-                                                MappingReport* report) const {
-  std::vector<Correspondence> cs;
+// A line through the point's map neighbours, if they form one; c gets anchor and axis (world).
+bool LidarMapping::LineAt(const KdTree& tree, const Eigen::Vector3d& p, Correspondence* c) const {
   std::vector<int> idx;
   std::vector<double> d2;
-  const double max2 = config_.max_neighbour_distance_m * config_.max_neighbour_distance_m;
   const int k = config_.neighbours;
-  for (const Eigen::Vector3d& p_body : sweep.edges) {
-    const Eigen::Vector3d p = T_world_body * p_body;
-    if (edges.Nearest(p, k, &idx, &d2) < k || d2[k - 1] > max2) continue;
-    const Neighbourhood h = Analyse(edges, idx, k);
-    if (h.eigenvalues[2] < config_.edge_eigen_ratio * h.eigenvalues[1]) continue;
-    Correspondence c;
-    c.kind = Correspondence::Kind::kLine;
-    c.point = p;
-    c.anchor = h.centroid;
-    c.axis = h.eigenvectors.col(2);
-    cs.push_back(c);
-    ++report->edge_matches;
-  }
-  for (const Eigen::Vector3d& p_body : sweep.planes) {
-    const Eigen::Vector3d p = T_world_body * p_body;
-    if (planes.Nearest(p, k, &idx, &d2) < k || d2[k - 1] > max2) continue;
-    const Neighbourhood h = Analyse(planes, idx, k);
-    const Eigen::Vector3d normal = h.eigenvectors.col(0);
-    bool flat = true;
-    for (int i = 0; i < k && flat; ++i) {
-      flat = std::abs((planes.points()[idx[i]] - h.centroid).dot(normal)) <=
-             config_.plane_max_offset_m;
+  const double max = config_.max_neighbour_distance_m;
+  if (tree.Nearest(p, k, &idx, &d2) < k || d2[k - 1] > max * max) return false;
+  const Neighbourhood h = Analyse(tree, idx, k);
+  if (h.eigenvalues[2] < config_.edge_eigen_ratio * h.eigenvalues[1]) return false;
+  c->kind = Correspondence::Kind::kLine;
+  c->anchor = h.centroid;
+  c->axis = h.eigenvectors.col(2);
+  return true;
+}
+
+bool LidarMapping::PlaneAt(const KdTree& tree, const Eigen::Vector3d& p, Correspondence* c) const {
+  std::vector<int> idx;
+  std::vector<double> d2;
+  const int k = config_.neighbours;
+  const double max = config_.max_neighbour_distance_m;
+  if (tree.Nearest(p, k, &idx, &d2) < k || d2[k - 1] > max * max) return false;
+  const Neighbourhood h = Analyse(tree, idx, k);
+  const Eigen::Vector3d normal = h.eigenvectors.col(0);
+  for (int i = 0; i < k; ++i) {
+    if (std::abs((tree.points()[idx[i]] - h.centroid).dot(normal)) > config_.plane_max_offset_m) {
+      return false;
     }
-    if (!flat) continue;
-    Correspondence c;
-    c.kind = Correspondence::Kind::kPlane;
-    c.point = p;
-    c.anchor = h.centroid;
-    c.axis = normal;
-    cs.push_back(c);
-    ++report->plane_matches;
   }
+  c->kind = Correspondence::Kind::kPlane;
+  c->anchor = h.centroid;
+  c->axis = normal;
+  return true;
+}
+
+// Correspondences found in the world at the current motion, expressed in the body frame at the
+// sweep's start, where the motion is solved.
+std::vector<Correspondence> LidarMapping::Match(const SweepFeatures& sweep, const ImuSweep& imu,
+                                                double t0_s, double t1_s,
+                                                const Pose3& T_world_start, const Vector12d& ex,
+                                                const Local& map, MappingReport* report) const {
+  const Pose3 T_start_world = T_world_start.inverse();
+  const Pose3 T_world_corrected = T_world_start * MotionToPose(ex.head<6>());
+  const Vector6d x = ex.tail<6>();
+  std::vector<Correspondence> cs;
+  const auto add = [&](const FeaturePoint& f, bool edge) {
+    const double s = t1_s > t0_s ? (f.t_s - t0_s) / (t1_s - t0_s) : 1.0;
+    const Eigen::Vector3d p = imu.active() ? imu.DeviationAt(f.t_s) * f.p_body : f.p_body;
+    const Eigen::Vector3d world = T_world_corrected * ApplyMotion(x, s, p);
+    Correspondence c;
+    if (!(edge ? LineAt(map.edges, world, &c) : PlaneAt(map.planes, world, &c))) return;
+    c.point = p;
+    c.s = s;
+    c.anchor = T_start_world * c.anchor;
+    c.axis = T_start_world.linear() * c.axis;
+    cs.push_back(c);
+    ++(edge ? report->edge_matches : report->plane_matches);
+  };
+  for (const FeaturePoint& f : sweep.less_sharp) add(f, true);
+  for (const FeaturePoint& f : sweep.less_flat) add(f, false);
   return cs;
 }
 
-Pose3 LidarMapping::Register(const ProjectedSweep& sweep, const Pose3& T_world_body_prior,
-                             MappingReport* report) {
+Vector12d LidarMapping::Register(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s,
+                                 double t1_s, const Pose3& T_world_start, const Vector6d& x0,
+                                 MappingReport* report) const {
   MappingReport r;
-  Pose3 T = T_world_body_prior;
-  const Eigen::Vector3d centre = T.translation();
-  const KdTree edges(edge_map_.PointsNear(centre, config_.local_radius_m));
-  const KdTree planes(plane_map_.PointsNear(centre, config_.local_radius_m));
-  if (edges.size() + planes.size() > 0) {
-    for (int round = 0; round < config_.rounds; ++round) {
-      MappingReport m;
-      const std::vector<Correspondence> cs = Match(sweep, T, edges, planes, &m);
-      if (static_cast<int>(cs.size()) < config_.min_correspondences) {
-        if (round == 0) r = m;  // else keep the last round that solved
-        break;
-      }
-      // The correspondences are in the world, at the current pose: solve for a correction
-      // applied on the left.
-      const Vector6d delta = SolveLm(cs, Vector6d::Zero(), config_.lm, &m.lm);
-      T = MotionToPose(delta) * T;
-      m.registered = true;
-      r = m;
+  Vector12d ex = Vector12d::Zero();
+  ex.tail<6>() = x0;
+  const Eigen::Vector3d centre = T_world_start * MotionToPose(x0).translation();
+  Local map{KdTree(edge_map_.PointsNear(centre, config_.local_radius_m)),
+            KdTree(plane_map_.PointsNear(centre, config_.local_radius_m))};
+  const Vector12d guess = ex;
+  for (int round = 0; round < config_.rounds && map.edges.size() + map.planes.size() > 0;
+       ++round) {
+    MappingReport m;
+    const std::vector<Correspondence> cs =
+        Match(sweep, imu, t0_s, t1_s, T_world_start, ex, map, &m);
+    if (static_cast<int>(cs.size()) < config_.min_correspondences) {
+      if (round == 0) r = m;  // else keep the last round that solved
+      break;
     }
+    const double pos = config_.start_prior_weight * static_cast<double>(cs.size());
+    const double rot = pos * config_.start_prior_lever_arm_m * config_.start_prior_lever_arm_m;
+    Eigen::Matrix<double, 6, 6> start_information = Eigen::Matrix<double, 6, 6>::Zero();
+    start_information.diagonal() << rot, rot, rot, pos, pos, pos;
+    ex = SolveSweepLm(cs, ex, start_information, config_.lm, &m.lm);
+    m.registered = true;
+    r = m;
   }
-  if (!r.registered) T = T_world_body_prior;
-  Insert(sweep, T);
+  if (!r.registered) ex = guess;
   if (report) *report = r;
-  return T;
+  return ex;
 }
 
 void LidarMapping::Insert(const ProjectedSweep& sweep, const Pose3& T_world_body) {

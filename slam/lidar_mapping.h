@@ -1,5 +1,10 @@
-// LOAM's mapping (section II.D): at each sweep's end the de-skewed sweep is registered to the
-// map around the vehicle. Each feature's neighbours in the map are analysed by their covariance:
+// LOAM's mapping (section II.D): at each sweep's end the sweep is registered to the map around
+// the vehicle. The unknowns are the sweep's own motion, with each point's share interpolated in
+// time as in the odometry, and a correction of its start pose, held near where the previous
+// sweep ended by a prior: the sweep is de-skewed by the very motion the map supports. (LOAM
+// registers a sweep already de-skewed by the odometry; with a nodding sensor, which sees floor
+// and ceiling at opposite ends of each sweep, an error in the start pose then comes back
+// amplified, with alternating sign, sweep after sweep.) Each feature's neighbours in the map are analysed by their covariance:
 // one dominant eigenvalue makes an edge line, one small eigenvalue a planar patch; the pose is
 // then refined by robust Levenberg-Marquardt on the distances, and the sweep joins the map,
 // voxel-filtered (edges 5 cm, planes 10 cm) and bounded to a 500 m cube.
@@ -28,6 +33,13 @@ struct MappingConfig {
   double plane_max_offset_m = 0.2;
   // Fewer correspondences than this and the sweep is degenerate: the prior is kept.
   int min_correspondences = 50;
+  // The start pose's prior: the previous sweep's end pose was itself registered from about as
+  // many correspondences as this sweep has, so its information is taken as this fraction of one
+  // correspondence's, times their number, per translation axis [1/m^2], and times the squared
+  // lever arm for rotations [m^2]. It also keeps start and motion apart where only one
+  // combination of them is seen (a wall ahead only mid-sweep).
+  double start_prior_weight = 0.005;
+  double start_prior_lever_arm_m = 3.0;
   LmConfig lm;
 };
 
@@ -42,18 +54,24 @@ class LidarMapping {
  public:
   explicit LidarMapping(const MappingConfig& config);
 
-  // The refined pose of the sweep (body at its end, in the world), from the prior; then the
-  // sweep is added to the map at that pose.
-  Pose3 Register(const ProjectedSweep& sweep, const Pose3& T_world_body_prior,
-                 MappingReport* report);
+  // The sweep's start correction e and motion x over [t0_s, t1_s] ([e; x]), from the body pose
+  // T_world_start at t0 and the odometry's guess x0: the sweep started at T_world_start T(e)
+  // and ended at T_world_start T(e) T(x). Nothing is added to the map.
+  Vector12d Register(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s, double t1_s,
+                     const Pose3& T_world_start, const Vector6d& x0, MappingReport* report) const;
   void Insert(const ProjectedSweep& sweep, const Pose3& T_world_body);
   const VoxelMap& edge_map() const { return edge_map_; }
   const VoxelMap& plane_map() const { return plane_map_; }
 
  private:
-  std::vector<Correspondence> Match(const ProjectedSweep& sweep, const Pose3& T_world_body,
-                                    const KdTree& edges, const KdTree& planes,
-                                    MappingReport* report) const;
+  struct Local {
+    KdTree edges, planes;
+  };
+  std::vector<Correspondence> Match(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s,
+                                    double t1_s, const Pose3& T_world_start, const Vector12d& ex,
+                                    const Local& map, MappingReport* report) const;
+  bool LineAt(const KdTree& tree, const Eigen::Vector3d& p, Correspondence* c) const;
+  bool PlaneAt(const KdTree& tree, const Eigen::Vector3d& p, Correspondence* c) const;
 
   MappingConfig config_;
   VoxelMap edge_map_, plane_map_;

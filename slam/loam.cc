@@ -1,6 +1,8 @@
 #include "slam/loam.h"
 
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
 
 namespace nodlab::slam {
 namespace {
@@ -127,14 +129,22 @@ void Loam::RunOdometry(double t_s) {
 void Loam::FinishSweep(double t1_s) {
   if (t1_s <= sweep_t0_s_) return;
   RunOdometry(t1_s);
-  const Vector6d x = odometry_.has_reference() ? partial_ : Guess(t1_s, ImuFor(sweep_t0_s_, t1_s));
   const ImuSweep imu = ImuFor(sweep_t0_s_, t1_s);
+  const Vector6d odometry = odometry_.has_reference() ? partial_ : Guess(t1_s, imu);
+  MappingReport report;
+  const Vector12d ex = mapping_.Register(sweep_, imu, sweep_t0_s_, t1_s, T_world_sweep_start_,
+                                         odometry, &report);
+  const Vector6d x = ex.tail<6>();
+  const Pose3 T_end = T_world_sweep_start_ * MotionToPose(ex.head<6>()) * MotionToPose(x);
   const ProjectedSweep projected = ProjectToEnd(sweep_, imu, sweep_t0_s_, t1_s, x);
   odometry_.SetReference(projected);
-  MappingReport report;
-  const Pose3 prior = T_world_sweep_start_ * MotionToPose(x);
-  const Pose3 T_end = mapping_.Register(projected, prior, &report);
+  mapping_.Insert(projected, T_end);
   ++stats_.sweeps;
+  if (std::getenv("NODLAB_DEBUG")) {
+    std::fprintf(stderr, "sweep %.2f-%.2f: odo z %.3f map z %.3f start dz %.3f | map e%d p%d rms %.3f it %d deg %d\n",
+                 sweep_t0_s_, t1_s, odometry[5], x[5], ex[5], report.edge_matches, report.plane_matches,
+                 report.lm.rms_m, report.lm.iterations, report.lm.degenerate_directions);
+  }
   if (!report.registered && stats_.sweeps > 1) {
     ++stats_.mapping_unregistered;
     Log(t1_s, Format("mapping: %.0f correspondences, odometry pose kept",

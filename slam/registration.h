@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include "slam/frames.h"
+#include "slam/robust_lm.h"
 
 namespace nodlab::slam {
 
@@ -41,32 +42,20 @@ Correspondence PlaneThrough(const Eigen::Vector3d& point, double s, const Eigen:
 // with respect to x when `jacobian` is given.
 double Residual(const Correspondence& c, const Vector6d& x, Eigen::Matrix<double, 1, 6>* jacobian);
 
-struct LmConfig {
-  int max_iterations = 15;
-  double initial_lambda = 1e-4;
-  // Bisquare weights with cut-off c: initial_bisquare_c_m at the first iteration, halving at each
-  // one, but never below 4.685 x the residuals' robust sigma (1.4826 x their median absolute
-  // value) nor below min_bisquare_c_m, so a good fit does not throw away half its points [m].
-  double initial_bisquare_c_m = 1.0;
-  double min_bisquare_c_m = 0.05;
-  // Directions of the motion constrained less than this (eigenvalue of J^T W J per
-  // correspondence) are degenerate: the solution is not moved along them (Zhang 2016's solution
-  // remapping), so they keep the motion prior.
-  double degenerate_eigenvalue = 2e-3;
-  // Converged once a step moves no point by more than about this [m or rad].
-  double converged_step = 1e-6;
-};
-
-struct LmReport {
-  int iterations = 0;
-  bool converged = false;
-  int degenerate_directions = 0;
-  int inliers = 0;       // correspondences with a non-zero weight at the end
-  double rms_m = 0.0;    // weighted RMS distance at the end
-};
-
 // Minimises the robust sum of squared distances over x, from x0, with fixed correspondences.
 Vector6d SolveLm(const std::vector<Correspondence>& correspondences, const Vector6d& x0,
                  const LmConfig& config, LmReport* report);
+
+// A sweep whose start pose is itself uncertain: the parameters are [e; x], a correction e of the
+// start pose (in the start frame, T_start' = T_start T(e)) and the motion x over the sweep, so a
+// point moves as T(e) T(s x) p. Correspondences are in the uncorrected start frame. The start
+// correction has the Gaussian prior e ~ N(0, start_information^-1): where the map constrains the
+// start poorly, it stays where the previous sweep ended.
+using Vector12d = Eigen::Matrix<double, 12, 1>;
+Vector12d SolveSweepLm(const std::vector<Correspondence>& correspondences, const Vector12d& x0,
+                       const Eigen::Matrix<double, 6, 6>& start_information,
+                       const LmConfig& config, LmReport* report);
+double SweepResidual(const Correspondence& c, const Vector12d& ex,
+                     Eigen::Matrix<double, 1, 12>* jacobian);
 
 }  // namespace nodlab::slam

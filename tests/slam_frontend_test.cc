@@ -100,7 +100,9 @@ TEST_CASE("eq. (1) smoothness picks the corners of a box room as edges", "[slam]
     p.p_body = Eigen::Vector3d(x0 + t * dx, y0 + t * dy, 0);
     line.points.push_back(p);
   }
-  const slam::Features f = slam::ExtractFeatures(line, slam::FeatureConfig{});
+  slam::FeatureConfig config;
+  config.range_sigma_m = 0.0;  // exact ranges
+  const slam::Features f = slam::ExtractFeatures(line, config);
   // The two front corners, within the 270 degree field.
   const double corner_angles[] = {std::atan2(hy - y0, hx - x0), std::atan2(-hy - y0, hx - x0)};
   for (double corner : corner_angles) {

@@ -1,0 +1,145 @@
+// Levenberg-Marquardt with Tukey bisquare weights (eq. (9) of the paper, "adapted to robust
+// fitting"), for any number of parameters: the odometry and the rigid mapping solve 6, the sweep
+// registration 12. An optional Gaussian prior on the parameters joins the normal equations.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
+namespace nodlab::slam {
+
+struct LmConfig {
+  int max_iterations = 15;
+  double initial_lambda = 1e-4;
+  // Bisquare weights with cut-off c: initial_bisquare_c_m at the first iteration, halving at each
+  // one, but never below 4.685 x the residuals' robust sigma (1.4826 x their median absolute
+  // value) nor below min_bisquare_c_m, so a good fit does not throw away half its points [m].
+  double initial_bisquare_c_m = 1.0;
+  double min_bisquare_c_m = 0.05;
+  // Directions of the parameters constrained less than this (eigenvalue of J^T W J per
+  // residual) are degenerate: the solution is not moved along them (Zhang 2016's solution
+  // remapping), so they keep their starting value.
+  double degenerate_eigenvalue = 2e-3;
+  // Converged once a step is smaller than this (norm of the parameter step).
+  double converged_step = 1e-6;
+};
+
+struct LmReport {
+  int iterations = 0;
+  bool converged = false;
+  int degenerate_directions = 0;
+  int inliers = 0;     // residuals with a non-zero weight at the end
+  double rms_m = 0.0;  // weighted RMS residual at the end
+};
+
+namespace robust_lm {
+
+inline double CutOff(const std::vector<double>& residuals, int iteration, const LmConfig& config) {
+  std::vector<double> a(residuals.size());
+  for (size_t i = 0; i < a.size(); ++i) a[i] = std::abs(residuals[i]);
+  double robust = 0.0;
+  if (!a.empty()) {
+    std::nth_element(a.begin(), a.begin() + a.size() / 2, a.end());
+    robust = 4.685 * 1.4826 * a[a.size() / 2];
+  }
+  const double schedule = config.initial_bisquare_c_m * std::pow(0.5, iteration);
+  return std::max({config.min_bisquare_c_m, schedule, robust});
+}
+
+inline double Weight(double r, double c) {
+  if (std::abs(r) >= c) return 0.0;
+  const double u = 1.0 - (r / c) * (r / c);
+  return u * u;
+}
+
+// Tukey's rho: the robust cost LM decreases.
+inline double Rho(double r, double c) {
+  if (std::abs(r) >= c) return c * c / 6.0;
+  const double u = 1.0 - (r / c) * (r / c);
+  return c * c / 6.0 * (1.0 - u * u * u);
+}
+
+}  // namespace robust_lm
+
+// residual(i, x, J) gives residual i at x and, when J is not null, its derivative. The prior is
+// 0.5 (x - prior_mean)^T prior_information (x - prior_mean), zero information for none.
+template <int N>
+Eigen::Matrix<double, N, 1> SolveRobustLm(
+    int count,
+    const std::function<double(int, const Eigen::Matrix<double, N, 1>&,
+                               Eigen::Matrix<double, 1, N>*)>& residual,
+    const Eigen::Matrix<double, N, 1>& x0, const Eigen::Matrix<double, N, N>& prior_information,
+    const Eigen::Matrix<double, N, 1>& prior_mean, const LmConfig& config, LmReport* report) {
+  using Vec = Eigen::Matrix<double, N, 1>;
+  using Mat = Eigen::Matrix<double, N, N>;
+  using Row = Eigen::Matrix<double, 1, N>;
+  LmReport r;
+  Vec x = x0;
+  double lambda = config.initial_lambda;
+  std::vector<double> res(count);
+  Mat keep = Mat::Identity();  // projection onto the constrained directions
+  const auto cost = [&](const Vec& at, double c) {
+    double sum = 0.5 * (at - prior_mean).dot(prior_information * (at - prior_mean));
+    for (int i = 0; i < count; ++i) sum += robust_lm::Rho(residual(i, at, nullptr), c);
+    return sum;
+  };
+  for (r.iterations = 0; r.iterations < config.max_iterations && count > 0; ++r.iterations) {
+    for (int i = 0; i < count; ++i) res[i] = residual(i, x, nullptr);
+    const double c = robust_lm::CutOff(res, r.iterations, config);
+    Mat H = prior_information;
+    Vec g = prior_information * (x - prior_mean);
+    for (int i = 0; i < count; ++i) {
+      Row J;
+      const double e = residual(i, x, &J);
+      const double w = robust_lm::Weight(e, c);
+      H += w * J.transpose() * J;
+      g += w * J.transpose() * e;
+    }
+    if (r.iterations == 0) {
+      const Eigen::SelfAdjointEigenSolver<Mat> eig(H);
+      Mat V = eig.eigenvectors();
+      for (int k = 0; k < N; ++k) {
+        if (eig.eigenvalues()[k] < config.degenerate_eigenvalue * count) {
+          V.col(k).setZero();
+          ++r.degenerate_directions;
+        }
+      }
+      keep = V * V.transpose();
+    }
+    Mat A = H;
+    A.diagonal() += lambda * H.diagonal().cwiseMax(1e-9);
+    const Vec step = keep * A.ldlt().solve(-g);
+    if (cost(x + step, c) <= cost(x, c)) {
+      x += step;
+      lambda = std::max(lambda / 10.0, 1e-9);
+      if (step.norm() < config.converged_step) {
+        r.converged = true;
+        ++r.iterations;
+        break;
+      }
+    } else if ((lambda *= 10.0) > 1e6) {
+      r.converged = true;  // no step lowers the cost: a minimum
+      ++r.iterations;
+      break;
+    }
+  }
+  for (int i = 0; i < count; ++i) res[i] = residual(i, x, nullptr);
+  const double c = robust_lm::CutOff(res, r.iterations, config);
+  double sum_w = 0.0, sum = 0.0;
+  for (double e : res) {
+    const double w = robust_lm::Weight(e, c);
+    sum_w += w;
+    sum += w * e * e;
+    r.inliers += w > 0.0;
+  }
+  r.rms_m = sum_w > 0.0 ? std::sqrt(sum / sum_w) : 0.0;
+  if (report) *report = r;
+  return x;
+}
+
+}  // namespace nodlab::slam

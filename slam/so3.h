@@ -1,0 +1,32 @@
+// The few rotation-group formulas the registration needs: hat, exponential map and its right
+// Jacobian (d(Exp(w) p)/dw = -Exp(w) [p]x Jr(w)).
+#pragma once
+
+#include <cmath>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace nodlab::slam {
+
+inline Eigen::Matrix3d Hat(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+
+inline Eigen::Matrix3d Exp(const Eigen::Vector3d& w) {
+  const double angle = w.norm();
+  if (angle < 1e-12) return Eigen::Matrix3d::Identity() + Hat(w);
+  return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
+}
+
+inline Eigen::Matrix3d RightJacobian(const Eigen::Vector3d& w) {
+  const double a = w.norm();
+  const Eigen::Matrix3d W = Hat(w);
+  if (a < 1e-6) return Eigen::Matrix3d::Identity() - 0.5 * W;
+  return Eigen::Matrix3d::Identity() - (1.0 - std::cos(a)) / (a * a) * W +
+         (a - std::sin(a)) / (a * a * a) * W * W;
+}
+
+}  // namespace nodlab::slam
