@@ -90,8 +90,10 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
             "added to IMU timestamps to put them on the LiDAR's clock [s]");
   c->Number("slam.encoder_latency_s", &k.encoder_latency_s, 0.0, 0.1,
             "encoder latch-to-receipt latency the SLAM assumes [s]");
-  c->Number("slam.mapping_start_prior", &k.mapping.start_prior_weight, 0.0, 10.0,
-            "how firmly a sweep's start stays at the previous sweep's end, per correspondence");
+  c->Number("slam.start_sigma_m", &k.mapping.start_sigma_m, 1e-4, 10.0,
+            "how far a sweep's start may move from the previous sweep's end [m]");
+  c->Number("slam.motion_sigma_imu_m", &k.motion_sigma_imu_m, 1e-4, 10.0,
+            "sigma of the IMU's predicted displacement over a sweep [m]");
   c->Integer("slam.scans_per_odometry", &s->slam_scans_per_odometry, 1, 1000,
              "odometry runs every this many scans, and at each sweep's end");
 }

@@ -45,7 +45,7 @@ ImuCompensator::ImuCompensator(const ImuCompensatorConfig& config)
 void ImuCompensator::Add(const sensors::ImuSample& sample) {
   const double t = sample.t_s + config_.time_offset_s;
   if (!samples_.empty() && t <= samples_.back().t_s) return;
-  samples_.push_back({t, sample.q_world_body, filter_.Filter(sample.accel_mps2)});
+  samples_.push_back({t, sample.q_world_body, filter_.Filter(sample.accel_mps2), sample.accel_mps2});
 }
 
 bool ImuCompensator::Covers(double t_s) const {
@@ -59,7 +59,8 @@ ImuCompensator::Sample ImuCompensator::At(double t_s) const {
   const Sample& a = *(after - 1);
   const double w = (t_s - a.t_s) / (after->t_s - a.t_s);
   return {t_s, a.q_world_body.slerp(w, after->q_world_body),
-          a.accel_mps2 + w * (after->accel_mps2 - a.accel_mps2)};
+          a.accel_mps2 + w * (after->accel_mps2 - a.accel_mps2),
+          a.raw_accel_mps2 + w * (after->raw_accel_mps2 - a.raw_accel_mps2)};
 }
 
 // Integrates from t0 with zero velocity (it cancels out of the deviation): attitude from the
@@ -79,22 +80,31 @@ ImuSweep ImuCompensator::Sweep(double t0_s, double t1_s) const {
   std::vector<Pose3> motion;
   Eigen::Vector3d v = Eigen::Vector3d::Zero(), p = Eigen::Vector3d::Zero();
   Eigen::Vector3d a_prev = Eigen::Vector3d::Zero();
+  Eigen::Vector3d raw_v = Eigen::Vector3d::Zero(), raw_p = Eigen::Vector3d::Zero();
+  Eigen::Vector3d raw_prev = Eigen::Vector3d::Zero();
   for (size_t k = 0; k < times.size(); ++k) {
     const Sample s = At(times[k]);
     const Eigen::Quaterniond q_rel = q0_inv * s.q_world_body;
     Eigen::Vector3d a = q_rel * s.accel_mps2 + (gravity_in ? g0 : Eigen::Vector3d::Zero());
+    const Eigen::Vector3d raw = q_rel * s.raw_accel_mps2 + g0;
     if (k > 0) {
       const double dt = times[k] - times[k - 1];
       p += v * dt + (a_prev / 3.0 + a / 6.0) * dt * dt;  // exact for linear acceleration
       v += 0.5 * (a_prev + a) * dt;
+      raw_p += raw_v * dt + (raw_prev / 3.0 + raw / 6.0) * dt * dt;
+      raw_v += 0.5 * (raw_prev + raw) * dt;
     }
     a_prev = a;
+    raw_prev = raw;
     Pose3 T = Pose3::Identity();
     if (config_.orientation) T.linear() = q_rel.toRotationMatrix();
     if (config_.acceleration) T.translation() = p;
     motion.push_back(T);
   }
-  return ImuSweep(t0_s, t1_s, std::move(times), std::move(motion));
+  ImuSweep sweep(t0_s, t1_s, std::move(times), std::move(motion));
+  sweep.displacement_m = raw_p;
+  sweep.velocity_change_mps = raw_v;
+  return sweep;
 }
 
 void ImuCompensator::DropBefore(double t_s) {

@@ -43,6 +43,11 @@ class ImuSweep {
   Pose3 DeviationAt(double t_s) const;
   // The IMU's end-to-end motion, a prior for the odometry.
   const Pose3& end_motion() const { return end_; }
+  // From unfiltered, gravity-compensated acceleration with zero velocity at t0, in the body frame
+  // at t0: the displacement and the velocity change over the sweep. The velocity the sweep
+  // started with adds v0 (t1 - t0) and v0.
+  Eigen::Vector3d displacement_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity_change_mps = Eigen::Vector3d::Zero();
   bool active() const { return !t_s_.empty(); }
 
  private:
@@ -70,6 +75,7 @@ class ImuCompensator {
     double t_s;
     Eigen::Quaterniond q_world_body;
     Eigen::Vector3d accel_mps2;  // filtered specific force, body frame
+    Eigen::Vector3d raw_accel_mps2;
   };
   Sample At(double t_s) const;
 

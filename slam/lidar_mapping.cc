@@ -94,9 +94,27 @@ std::vector<Correspondence> LidarMapping::Match(const SweepFeatures& sweep, cons
   return cs;
 }
 
+Vector12d LidarMapping::PriorMean(const MotionPrior& prior) const {
+  Vector12d mean = Vector12d::Zero();
+  mean.tail<6>() = prior.mean;
+  return mean;
+}
+
+Matrix12d LidarMapping::PriorInformation(size_t correspondences, const MotionPrior& prior) const {
+  const double scale = static_cast<double>(correspondences) / config_.effective_correspondences *
+                       config_.feature_sigma_m * config_.feature_sigma_m;
+  Vector12d sigma;
+  sigma.head<3>().setConstant(config_.start_sigma_rad);
+  sigma.segment<3>(3).setConstant(config_.start_sigma_m);
+  sigma.tail<6>() = prior.sigma;
+  Matrix12d information = Matrix12d::Zero();
+  information.diagonal() = scale * sigma.cwiseAbs2().cwiseInverse();
+  return information;
+}
+
 Vector12d LidarMapping::Register(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s,
                                  double t1_s, const Pose3& T_world_start, const Vector6d& x0,
-                                 MappingReport* report) const {
+                                 const MotionPrior& prior, MappingReport* report) const {
   MappingReport r;
   Vector12d ex = Vector12d::Zero();
   ex.tail<6>() = x0;
@@ -113,11 +131,8 @@ Vector12d LidarMapping::Register(const SweepFeatures& sweep, const ImuSweep& imu
       if (round == 0) r = m;  // else keep the last round that solved
       break;
     }
-    const double pos = config_.start_prior_weight * static_cast<double>(cs.size());
-    const double rot = pos * config_.start_prior_lever_arm_m * config_.start_prior_lever_arm_m;
-    Eigen::Matrix<double, 6, 6> start_information = Eigen::Matrix<double, 6, 6>::Zero();
-    start_information.diagonal() << rot, rot, rot, pos, pos, pos;
-    ex = SolveSweepLm(cs, ex, start_information, config_.lm, &m.lm);
+    ex = SolveSweepLm(cs, ex, PriorInformation(cs.size(), prior), PriorMean(prior), config_.lm,
+                      &m.lm);
     m.registered = true;
     r = m;
   }

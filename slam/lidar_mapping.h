@@ -33,14 +33,23 @@ struct MappingConfig {
   double plane_max_offset_m = 0.2;
   // Fewer correspondences than this and the sweep is degenerate: the prior is kept.
   int min_correspondences = 50;
-  // The start pose's prior: the previous sweep's end pose was itself registered from about as
-  // many correspondences as this sweep has, so its information is taken as this fraction of one
-  // correspondence's, times their number, per translation axis [1/m^2], and times the squared
-  // lever arm for rotations [m^2]. It also keeps start and motion apart where only one
-  // combination of them is seen (a wall ahead only mid-sweep).
-  double start_prior_weight = 0.005;
-  double start_prior_lever_arm_m = 3.0;
+  // Priors, weighed against the correspondences: those are not independent (one de-skew, one
+  // map), so they count as this many independent ones, each with this scatter [m].
+  double effective_correspondences = 100.0;
+  double feature_sigma_m = 0.03;
+  // How far a sweep's start may be from where the previous sweep ended [m, rad]. It also keeps
+  // start and motion apart where only one combination of them is seen (a wall ahead, seen only
+  // mid-sweep).
+  double start_sigma_m = 0.04;
+  double start_sigma_rad = 0.014;
   LmConfig lm;
+};
+
+// What the sweep's motion should be before the map is consulted: from the velocity carried over
+// from the previous sweep and the IMU.
+struct MotionPrior {
+  Vector6d mean = Vector6d::Zero();
+  Vector6d sigma = Vector6d::Constant(1e3);  // rotation [rad] then translation [m]
 };
 
 struct MappingReport {
@@ -55,10 +64,11 @@ class LidarMapping {
   explicit LidarMapping(const MappingConfig& config);
 
   // The sweep's start correction e and motion x over [t0_s, t1_s] ([e; x]), from the body pose
-  // T_world_start at t0 and the odometry's guess x0: the sweep started at T_world_start T(e)
+  // T_world_start at t0, the odometry's guess x0 and the motion prior: the sweep started at T_world_start T(e)
   // and ended at T_world_start T(e) T(x). Nothing is added to the map.
   Vector12d Register(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s, double t1_s,
-                     const Pose3& T_world_start, const Vector6d& x0, MappingReport* report) const;
+                     const Pose3& T_world_start, const Vector6d& x0, const MotionPrior& prior,
+                     MappingReport* report) const;
   void Insert(const ProjectedSweep& sweep, const Pose3& T_world_body);
   const VoxelMap& edge_map() const { return edge_map_; }
   const VoxelMap& plane_map() const { return plane_map_; }
@@ -70,6 +80,8 @@ class LidarMapping {
   std::vector<Correspondence> Match(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s,
                                     double t1_s, const Pose3& T_world_start, const Vector12d& ex,
                                     const Local& map, MappingReport* report) const;
+  Vector12d PriorMean(const MotionPrior& prior) const;
+  Matrix12d PriorInformation(size_t correspondences, const MotionPrior& prior) const;
   bool LineAt(const KdTree& tree, const Eigen::Vector3d& p, Correspondence* c) const;
   bool PlaneAt(const KdTree& tree, const Eigen::Vector3d& p, Correspondence* c) const;
 

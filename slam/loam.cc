@@ -92,16 +92,44 @@ ImuSweep Loam::ImuFor(double t0_s, double t1_s) const {
   return imu_.Sweep(t0_s, t1_s);
 }
 
-// Constant velocity from the latest estimate, with the IMU's rotation when it has one.
+// Within a sweep, the latest odometry extrapolated; at its start, the motion prediction.
 Vector6d Loam::Guess(double t_s, const ImuSweep& imu) const {
-  Vector6d x;
   if (partial_t_s_ > sweep_t0_s_) {
-    x = partial_ * (t_s - sweep_t0_s_) / (partial_t_s_ - sweep_t0_s_);
-  } else {
-    x = last_motion_ * (t_s - sweep_t0_s_) / last_duration_s_;
+    Vector6d x = partial_ * (t_s - sweep_t0_s_) / (partial_t_s_ - sweep_t0_s_);
+    if (imu.active() && config_.imu.orientation) {
+      x.head<3>() = PoseToMotion(imu.end_motion()).head<3>();
+    }
+    return x;
   }
-  if (imu.active() && config_.imu.orientation) x.head<3>() = PoseToMotion(imu.end_motion()).head<3>();
-  return x;
+  return Predict(t_s, imu).mean;
+}
+
+// The sweep's motion from the velocity it started with, plus what the IMU measured over it.
+MotionPrior Loam::Predict(double t1_s, const ImuSweep& imu) const {
+  const double T = t1_s - sweep_t0_s_;
+  MotionPrior prior;
+  const bool with_imu = imu.active();
+  prior.mean.head<3>() = with_imu && config_.imu.orientation
+                             ? Vector6d(PoseToMotion(imu.end_motion())).head<3>()
+                             : Eigen::Vector3d(last_motion_.head<3>() * T / last_duration_s_);
+  prior.mean.tail<3>() = velocity_mps_ * T + (with_imu ? imu.displacement_m : Eigen::Vector3d::Zero());
+  const double rad = with_imu && config_.imu.orientation ? config_.motion_sigma_imu_rad
+                                                         : config_.motion_sigma_rad;
+  const double m = with_imu ? config_.motion_sigma_imu_m : config_.motion_sigma_m;
+  prior.sigma << rad, rad, rad, m, m, m;
+  return prior;
+}
+
+// The velocity at the sweep's end, in the body frame there: the sweep's start velocity (what the
+// mapped motion implies, given the IMU's share) plus the IMU's velocity change.
+void Loam::CarryVelocity(const Vector6d& x, double duration_s, const ImuSweep& imu) {
+  const Eigen::Matrix3d R_start_end = MotionToPose(x).linear();
+  if (imu.active()) {
+    const Eigen::Vector3d v0 = (x.tail<3>() - imu.displacement_m) / duration_s;
+    velocity_mps_ = R_start_end.transpose() * (v0 + imu.velocity_change_mps);
+  } else {
+    velocity_mps_ = R_start_end.transpose() * (x.tail<3>() / duration_s);
+  }
 }
 
 void Loam::RunOdometry(double t_s) {
@@ -132,8 +160,10 @@ void Loam::FinishSweep(double t1_s) {
   const ImuSweep imu = ImuFor(sweep_t0_s_, t1_s);
   const Vector6d odometry = odometry_.has_reference() ? partial_ : Guess(t1_s, imu);
   MappingReport report;
+  const MotionPrior prior = Predict(t1_s, imu);
+  const Vector6d guess = odometry_.has_reference() ? odometry : prior.mean;
   const Vector12d ex = mapping_.Register(sweep_, imu, sweep_t0_s_, t1_s, T_world_sweep_start_,
-                                         odometry, &report);
+                                         guess, prior, &report);
   const Vector6d x = ex.tail<6>();
   const Pose3 T_end = T_world_sweep_start_ * MotionToPose(ex.head<6>()) * MotionToPose(x);
   const ProjectedSweep projected = ProjectToEnd(sweep_, imu, sweep_t0_s_, t1_s, x);
@@ -141,8 +171,8 @@ void Loam::FinishSweep(double t1_s) {
   mapping_.Insert(projected, T_end);
   ++stats_.sweeps;
   if (std::getenv("NODLAB_DEBUG")) {
-    std::fprintf(stderr, "sweep %.2f-%.2f: odo z %.3f map z %.3f start dz %.3f | map e%d p%d rms %.3f it %d deg %d\n",
-                 sweep_t0_s_, t1_s, odometry[5], x[5], ex[5], report.edge_matches, report.plane_matches,
+    std::fprintf(stderr, "sweep %.2f-%.2f: odo x %.3f map x %.3f start dx %.3f | map e%d p%d rms %.3f it %d deg %d\n",
+                 sweep_t0_s_, t1_s, odometry[3], x[3], ex[3], report.edge_matches, report.plane_matches,
                  report.lm.rms_m, report.lm.iterations, report.lm.degenerate_directions);
   }
   if (!report.registered && stats_.sweeps > 1) {
@@ -157,6 +187,7 @@ void Loam::FinishSweep(double t1_s) {
   if (!poses_.empty() && poses_.back().t_s == t1_s) poses_.pop_back();
   poses_.push_back({t1_s, T_end});
   // The next sweep starts where this one ended, in the body frame at t1.
+  CarryVelocity(x, t1_s - sweep_t0_s_, imu);
   last_motion_ = x;
   last_duration_s_ = t1_s - sweep_t0_s_;
   T_world_sweep_start_ = T_end;

@@ -46,6 +46,13 @@ struct SlamConfig {
   double reversal_certainty_s = 0.05;
   // Odometry runs every this many scan lines (10 = 4 Hz at 40 scans/s), and at each sweep's end.
   int scans_per_odometry = 10;
+  // The sweep's motion predicted from the velocity the previous sweep ended with: with the IMU
+  // (its displacement and rotation over the sweep added), and without (constant velocity).
+  // Sigmas of that prediction [m, rad]. The vehicle starts at rest.
+  double motion_sigma_imu_m = 0.05;
+  double motion_sigma_imu_rad = 0.01;
+  double motion_sigma_m = 0.5;
+  double motion_sigma_rad = 0.2;
 };
 
 struct PoseEstimate {
@@ -92,6 +99,8 @@ class Loam {
   void FinishSweep(double t1_s);
   ImuSweep ImuFor(double t0_s, double t1_s) const;
   Vector6d Guess(double t_s, const ImuSweep& imu) const;
+  MotionPrior Predict(double t1_s, const ImuSweep& imu) const;
+  void CarryVelocity(const Vector6d& x, double duration_s, const ImuSweep& imu);
   void Log(double t_s, const std::string& what) { events_.push_back({t_s, what}); }
 
   SlamConfig config_;
@@ -114,6 +123,7 @@ class Loam {
   Vector6d last_motion_ = Vector6d::Zero();
   double last_duration_s_ = 1.0;
   Vector6d partial_ = Vector6d::Zero();  // latest odometry within the sweep
+  Eigen::Vector3d velocity_mps_ = Eigen::Vector3d::Zero();  // at the sweep's start, body frame
   double partial_t_s_ = 0.0;
   Pose3 T_world_sweep_start_;  // mapping pose of the body at the sweep's start
 

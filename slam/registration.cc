@@ -112,15 +112,13 @@ double SweepResidual(const Correspondence& c, const Vector12d& ex,
 }
 
 Vector12d SolveSweepLm(const std::vector<Correspondence>& cs, const Vector12d& x0,
-                       const Eigen::Matrix<double, 6, 6>& start_information,
+                       const Matrix12d& prior_information, const Vector12d& prior_mean,
                        const LmConfig& config, LmReport* report) {
   using Row12 = Eigen::Matrix<double, 1, 12>;
-  Eigen::Matrix<double, 12, 12> prior = Eigen::Matrix<double, 12, 12>::Zero();
-  prior.topLeftCorner<6, 6>() = start_information;
   const std::function<double(int, const Vector12d&, Row12*)> residual =
       [&](int i, const Vector12d& ex, Row12* J) { return SweepResidual(cs[i], ex, J); };
-  return SolveRobustLm<12>(static_cast<int>(cs.size()), residual, x0, prior, Vector12d::Zero(),
-                           config, report);
+  return SolveRobustLm<12>(static_cast<int>(cs.size()), residual, x0, prior_information,
+                           prior_mean, config, report);
 }
 
 }  // namespace nodlab::slam

@@ -48,12 +48,14 @@ Vector6d SolveLm(const std::vector<Correspondence>& correspondences, const Vecto
 
 // A sweep whose start pose is itself uncertain: the parameters are [e; x], a correction e of the
 // start pose (in the start frame, T_start' = T_start T(e)) and the motion x over the sweep, so a
-// point moves as T(e) T(s x) p. Correspondences are in the uncorrected start frame. The start
-// correction has the Gaussian prior e ~ N(0, start_information^-1): where the map constrains the
-// start poorly, it stays where the previous sweep ended.
+// point moves as T(e) T(s x) p. Correspondences are in the uncorrected start frame. The Gaussian
+// prior [e; x] ~ N(prior_mean, prior_information^-1) keeps the start near where the previous
+// sweep ended and the motion near what the velocity and the IMU predict, wherever the map
+// constrains them poorly.
 using Vector12d = Eigen::Matrix<double, 12, 1>;
+using Matrix12d = Eigen::Matrix<double, 12, 12>;
 Vector12d SolveSweepLm(const std::vector<Correspondence>& correspondences, const Vector12d& x0,
-                       const Eigen::Matrix<double, 6, 6>& start_information,
+                       const Matrix12d& prior_information, const Vector12d& prior_mean,
                        const LmConfig& config, LmReport* report);
 double SweepResidual(const Correspondence& c, const Vector12d& ex,
                      Eigen::Matrix<double, 1, 12>* jacobian);
