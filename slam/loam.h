@@ -48,8 +48,11 @@ struct SlamConfig {
   int scans_per_odometry = 10;
   // The sweep's motion predicted from the velocity the previous sweep ended with: with the IMU
   // (its displacement and rotation over the sweep added), and without (constant velocity).
-  // Sigmas of that prediction [m, rad]. The vehicle starts at rest.
-  double motion_sigma_imu_m = 0.05;
+  // Sigmas of that prediction [m, rad]. The vehicle starts at rest. With the IMU, the autopilot's
+  // 0.2 degree tilt error leaks 0.034 m/s^2 of gravity and the accelerometer keeps a bias of
+  // about 0.03 m/s^2 after calibration: together about 0.1 m over a one-second sweep, carried
+  // into the next through the velocity.
+  double motion_sigma_imu_m = 0.15;
   double motion_sigma_imu_rad = 0.01;
   double motion_sigma_m = 0.5;
   double motion_sigma_rad = 0.2;
