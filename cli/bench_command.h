@@ -12,4 +12,8 @@ int BenchSim(const std::string& scenario_path, bool json);
 // included, and what the moving airframe costs per physics step.
 int BenchRays(const std::string& scenario_path, double duration_s, bool json);
 
+// The SLAM core alone over the mission's recorded sensor stream: CPU per second of sensor data
+// by stage, real-time factor and peak memory.
+int BenchSlam(const std::string& scenario_path, bool json);
+
 }  // namespace nodlab::cli

@@ -67,14 +67,20 @@ void Loam::Process() {
       sweep_open_ = true;
       sweep_t0_s_ = scan.t_s;
     }
-    if (std::optional<ScanLine> line = AssembleScanLine(scan, servo_, mount_, config_.assembly)) {
-      AddLine(*line);
-    }
+    AddLine(scan);
   }
 }
 
-void Loam::AddLine(const ScanLine& line) {
-  const Features f = ExtractFeatures(line, config_.features);
+void Loam::AddLine(const sensors::LidarScan& scan) {
+  std::optional<ScanLine> assembled;
+  Features f;
+  {
+    const StageScope scope(observer_, SlamStage::kFeatures);
+    assembled = AssembleScanLine(scan, servo_, mount_, config_.assembly);
+    if (!assembled) return;
+    f = ExtractFeatures(*assembled, config_.features);
+  }
+  const ScanLine& line = *assembled;
   const int id = next_line_++;
   const auto add = [&](const std::vector<int>& indices, std::vector<FeaturePoint>* out) {
     for (int i : indices) out->push_back({line.points[i].p_body, line.points[i].t_s, id});
@@ -134,6 +140,7 @@ void Loam::CarryVelocity(const Vector6d& x, double duration_s, const ImuSweep& i
 
 void Loam::RunOdometry(double t_s) {
   if (!odometry_.has_reference() || t_s <= sweep_t0_s_) return;
+  const StageScope scope(observer_, SlamStage::kOdometry);
   const ImuSweep imu = ImuFor(sweep_t0_s_, t_s);
   OdometryReport report;
   const Vector6d guess = Guess(t_s, imu);
@@ -157,6 +164,7 @@ void Loam::RunOdometry(double t_s) {
 void Loam::FinishSweep(double t1_s) {
   if (t1_s <= sweep_t0_s_) return;
   RunOdometry(t1_s);
+  const StageScope scope(observer_, SlamStage::kMapping);
   const ImuSweep imu = ImuFor(sweep_t0_s_, t1_s);
   const Vector6d odometry = odometry_.has_reference() ? partial_ : Guess(t1_s, imu);
   MappingReport report;

@@ -25,6 +25,7 @@
 #include "slam/lidar_odometry.h"
 #include "slam/scan_line.h"
 #include "slam/servo_track.h"
+#include "slam/stage_observer.h"
 #include "slam/sweep_detector.h"
 
 namespace nodlab::slam {
@@ -90,6 +91,8 @@ class Loam {
   void Finish();
 
   std::vector<PoseEstimate> TakePoses();
+  // Told when each stage begins and ends (for benchmarks); null for none.
+  void set_stage_observer(StageObserver* observer) { observer_ = observer; }
   const std::vector<SlamEvent>& events() const { return events_; }
   const SlamStats& stats() const { return stats_; }
   const LidarMapping& mapping() const { return mapping_; }
@@ -97,7 +100,7 @@ class Loam {
  private:
   void Process();
   bool Ready(const sensors::LidarScan& scan) const;
-  void AddLine(const ScanLine& line);
+  void AddLine(const sensors::LidarScan& scan);
   void RunOdometry(double t_s);
   void FinishSweep(double t1_s);
   ImuSweep ImuFor(double t0_s, double t1_s) const;
@@ -130,6 +133,7 @@ class Loam {
   double partial_t_s_ = 0.0;
   Pose3 T_world_sweep_start_;  // mapping pose of the body at the sweep's start
 
+  StageObserver* observer_ = nullptr;
   std::vector<PoseEstimate> poses_;
   std::vector<SlamEvent> events_;
   SlamStats stats_;

@@ -13,7 +13,9 @@ add_executable(nodlab_tests
   config_schema_test.cc
   contact_culler_test.cc
   flight_test.cc
+  imu_compensator_test.cc
   imu_model_test.cc
+  loam_flight_test.cc
   rotor_mixer_test.cc
   run_cli_test.cc
   scan_cli_test.cc

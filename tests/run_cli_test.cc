@@ -22,7 +22,8 @@ TEST_CASE("the same scenario and seed give byte-identical files, and scenario.ya
   REQUIRE(a.exit_code == 0);
   REQUIRE(b.exit_code == 0);
   CHECK(a.err.empty());  // no progress line when stderr is not a terminal
-  for (const char* file : {"scenario.yaml", "ground_truth.tum", "flight.json"}) {
+  for (const char* file :
+       {"scenario.yaml", "ground_truth.tum", "flight.json", "estimate.tum", "slam.json"}) {
     const std::string first = test::ReadFile(dir.File("a/") + file);
     CHECK(!first.empty());
     CHECK(first == test::ReadFile(dir.File("b/") + file));

@@ -1,0 +1,107 @@
+// The IMU compensator against motions with known answers: a constant turn has no deviation from
+// LOAM's linear interpolation, a constant acceleration deviates by the parabola's sag, gravity is
+// removed through the attitude when the filter keeps it, and each part switches off.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "slam/imu_compensator.h"
+#include "slam/registration.h"
+
+using namespace nodlab;
+using Eigen::Vector3d;
+
+namespace {
+
+// A body yawing at `rate` and accelerating along world x at `accel`, sampled at 150 Hz: the
+// IMU's attitude and specific force (gravity included).
+slam::ImuCompensator Feed(const slam::ImuCompensatorConfig& config, double rate, double accel,
+                          double duration_s) {
+  slam::ImuCompensator c(config);
+  for (int k = 0; k <= static_cast<int>(duration_s * 150); ++k) {
+    const double t = k / 150.0;
+    sensors::ImuSample s;
+    s.t_s = t;
+    s.q_world_body = Eigen::AngleAxisd(rate * t, Vector3d::UnitZ());
+    s.accel_mps2 = s.q_world_body.conjugate() * Vector3d(accel, 0, 9.81);
+    s.gyro_radps = Vector3d(0, 0, rate);
+    c.Add(s);
+  }
+  return c;
+}
+
+slam::ImuCompensatorConfig Unfiltered() {
+  slam::ImuCompensatorConfig config;
+  config.filter.kind = slam::AccelFilterKind::kNone;
+  return config;
+}
+
+}  // namespace
+
+TEST_CASE("a constant turn deviates nothing from the linear interpolation", "[slam]") {
+  const slam::ImuCompensator c = Feed(Unfiltered(), 1.0, 0.0, 3.0);
+  const slam::ImuSweep sweep = c.Sweep(1.0, 2.0);
+  REQUIRE(sweep.active());
+  CHECK(slam::PoseToMotion(sweep.end_motion()).head<3>().isApprox(Vector3d(0, 0, 1.0), 1e-9));
+  for (double t : {1.1, 1.37, 1.5, 1.93}) {
+    const slam::Pose3 d = sweep.DeviationAt(t);
+    CHECK(Eigen::AngleAxisd(d.linear()).angle() < 1e-9);
+    CHECK(d.translation().norm() < 1e-9);
+  }
+}
+
+TEST_CASE("a constant acceleration deviates by the parabola's sag", "[slam]") {
+  const double a = 1.5;
+  const slam::ImuCompensator c = Feed(Unfiltered(), 0.0, a, 3.0);
+  const slam::ImuSweep sweep = c.Sweep(1.0, 2.0);
+  // From rest at t0 (the velocity cancels): x(t) = a t^2 / 2 against the chord s x(T).
+  for (double s : {0.25, 0.5, 0.8}) {
+    const double t = s * 1.0;
+    const double expected = 0.5 * a * t * t - s * 0.5 * a;
+    // Positions are interpolated linearly between the 150 Hz samples: a h^2 / 8 = 8e-6 m.
+    CHECK(sweep.DeviationAt(1.0 + t).translation().x() == Approx(expected).margin(1e-5));
+  }
+  CHECK(sweep.displacement_m.x() == Approx(0.5 * a).margin(1e-9));
+  CHECK(sweep.velocity_change_mps.x() == Approx(a).margin(1e-9));
+  // Gravity left in the unfiltered stream is removed through the attitude.
+  CHECK(std::abs(sweep.displacement_m.z()) < 1e-9);
+}
+
+TEST_CASE("the high-pass removes gravity, and each part switches off", "[slam]") {
+  slam::ImuCompensatorConfig config;  // high-pass by default
+  const slam::ImuCompensator c = Feed(config, 0.5, 0.0, 20.0);
+  const slam::ImuSweep sweep = c.Sweep(15.0, 16.0);
+  CHECK(sweep.DeviationAt(15.5).translation().norm() < 1e-3);  // no 9.81 m/s^2 left in
+  slam::ImuCompensatorConfig no_rotation = Unfiltered();
+  no_rotation.orientation = false;
+  const slam::ImuSweep flat = Feed(no_rotation, 1.0, 0.0, 3.0).Sweep(1.0, 2.0);
+  CHECK(Eigen::AngleAxisd(flat.end_motion().linear()).angle() < 1e-12);
+  slam::ImuCompensatorConfig none = Unfiltered();
+  none.orientation = none.acceleration = false;
+  CHECK(!Feed(none, 1.0, 1.0, 3.0).Sweep(1.0, 2.0).active());
+}
+
+TEST_CASE("the sweep residual's 12 Jacobian columns match finite differences", "[slam]") {
+  slam::Correspondence c;
+  c.kind = slam::Correspondence::Kind::kLine;
+  c.point = Vector3d(2.0, -1.0, 0.5);
+  c.s = 0.6;
+  c.anchor = Vector3d(0.3, 0.2, -0.1);
+  c.axis = Vector3d(1, 2, 0.5).normalized();
+  for (int kind = 0; kind < 2; ++kind) {
+    c.kind = kind ? slam::Correspondence::Kind::kPlane : slam::Correspondence::Kind::kLine;
+    slam::Vector12d ex;
+    ex << 0.02, -0.01, 0.03, 0.05, -0.02, 0.01, 0.1, -0.2, 0.7, 0.9, 0.3, -0.1;
+    Eigen::Matrix<double, 1, 12> J;
+    slam::SweepResidual(c, ex, &J);
+    for (int k = 0; k < 12; ++k) {
+      slam::Vector12d p = ex, m = ex;
+      p[k] += 1e-6;
+      m[k] -= 1e-6;
+      const double fd =
+          (slam::SweepResidual(c, p, nullptr) - slam::SweepResidual(c, m, nullptr)) / 2e-6;
+      INFO("kind " << kind << " column " << k);
+      CHECK(J[k] == Approx(fd).margin(1e-6));
+    }
+  }
+}
