@@ -1,8 +1,6 @@
 #include "slam/loam.h"
 
 #include <cstdio>
-#include <cstdlib>
-#include <sstream>
 
 namespace nodlab::slam {
 namespace {
@@ -90,7 +88,10 @@ void Loam::AddLine(const sensors::LidarScan& scan) {
   add(f.flat, &sweep_.flat);
   add(f.less_flat, &sweep_.less_flat);
   last_line_end_s_ = line.points.empty() ? line.t_s : line.points.back().t_s;
-  if (++lines_in_sweep_ % config_.scans_per_odometry == 0) RunOdometry(last_line_end_s_);
+  // At the scan's middle, which lies before the sweep's end (that is how scans are assigned to
+  // sweeps), so the sweep's final pose never comes out before an odometry pose.
+  const double mid_s = scan.StepTime(scan.step_count() / 2);
+  if (++lines_in_sweep_ % config_.scans_per_odometry == 0) RunOdometry(mid_s);
 }
 
 ImuSweep Loam::ImuFor(double t0_s, double t1_s) const {
@@ -178,11 +179,6 @@ void Loam::FinishSweep(double t1_s) {
   odometry_.SetReference(projected);
   mapping_.Insert(projected, T_end);
   ++stats_.sweeps;
-  if (std::getenv("NODLAB_DEBUG")) {
-    std::fprintf(stderr, "sweep %.2f-%.2f: odo x %.3f map x %.3f start dx %.3f | map e%d p%d rms %.3f it %d deg %d\n",
-                 sweep_t0_s_, t1_s, odometry[3], x[3], ex[3], report.edge_matches, report.plane_matches,
-                 report.lm.rms_m, report.lm.iterations, report.lm.degenerate_directions);
-  }
   if (!report.registered && stats_.sweeps > 1) {
     ++stats_.mapping_unregistered;
     Log(t1_s, Format("mapping: %.0f correspondences, odometry pose kept",
@@ -192,7 +188,7 @@ void Loam::FinishSweep(double t1_s) {
     Log(t1_s, Format("mapping: %.0f degenerate directions left to the odometry",
                      report.lm.degenerate_directions));
   }
-  if (!poses_.empty() && poses_.back().t_s == t1_s) poses_.pop_back();
+  while (!poses_.empty() && poses_.back().t_s >= t1_s) poses_.pop_back();
   poses_.push_back({t1_s, T_end});
   // The next sweep starts where this one ended, in the body frame at t1.
   CarryVelocity(x, t1_s - sweep_t0_s_, imu);
