@@ -48,9 +48,6 @@ void Compare(const std::optional<std::pair<double, int>>& truth,
   ++a->rays;
   if (truth.has_value() != hit.has_value()) {
     ++a->mismatched;
-    if (std::getenv("NODLAB_DEBUG"))
-      printf("mj %d %.9f  embree %d %.9f\n", truth ? truth->second : -1, truth ? truth->first : -1,
-             hit ? hit->geom_id : -1, hit ? hit->distance_m : -1);
     return;
   }
   if (!truth) return;
@@ -58,12 +55,7 @@ void Compare(const std::optional<std::pair<double, int>>& truth,
   a->worst_m = std::max(a->worst_m, std::abs(truth->first - hit->distance_m));
   // Where two surfaces coincide (a wall standing on the floor) either geom is right.
   const bool tie = std::abs(truth->first - hit->distance_m) < 1e-6;
-  if (truth->second != hit->geom_id && !tie) {
-    ++a->mismatched;
-    if (std::getenv("NODLAB_DEBUG"))
-      printf("mj %d %.9f  embree %d %.9f\n", truth->second, truth->first, hit->geom_id,
-             hit->distance_m);
-  }
+  if (truth->second != hit->geom_id && !tie) ++a->mismatched;
 }
 
 // Random rays from anywhere inside the world's static geometry's bounding box.
