@@ -115,12 +115,31 @@ Matrix12d LidarMapping::PriorInformation(size_t correspondences, const MotionPri
 Vector12d LidarMapping::Register(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s,
                                  double t1_s, const Pose3& T_world_start, const Vector6d& x0,
                                  const MotionPrior& prior, MappingReport* report) const {
+  const Eigen::Vector3d centre = T_world_start * MotionToPose(x0).translation();
+  const Local map{KdTree(edge_map_.PointsNear(centre, config_.local_radius_m)),
+                  KdTree(plane_map_.PointsNear(centre, config_.local_radius_m))};
+  MappingReport best_report;
+  Vector12d best = RegisterFrom(sweep, imu, t0_s, t1_s, T_world_start, x0, prior, map, &best_report);
+  if ((x0 - prior.mean).norm() > 1e-9) {
+    MappingReport other_report;
+    const Vector12d other =
+        RegisterFrom(sweep, imu, t0_s, t1_s, T_world_start, prior.mean, prior, map, &other_report);
+    if (other_report.close_matches > best_report.close_matches) {
+      best = other;
+      best_report = other_report;
+    }
+  }
+  if (report) *report = best_report;
+  return best;
+}
+
+Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s,
+                                     double t1_s, const Pose3& T_world_start, const Vector6d& x0,
+                                     const MotionPrior& prior, const Local& map,
+                                     MappingReport* report) const {
   MappingReport r;
   Vector12d ex = Vector12d::Zero();
   ex.tail<6>() = x0;
-  const Eigen::Vector3d centre = T_world_start * MotionToPose(x0).translation();
-  Local map{KdTree(edge_map_.PointsNear(centre, config_.local_radius_m)),
-            KdTree(plane_map_.PointsNear(centre, config_.local_radius_m))};
   const Vector12d guess = ex;
   for (int round = 0; round < config_.rounds && map.edges.size() + map.planes.size() > 0;
        ++round) {
@@ -137,6 +156,10 @@ Vector12d LidarMapping::Register(const SweepFeatures& sweep, const ImuSweep& imu
     r = m;
   }
   if (!r.registered) ex = guess;
+  MappingReport at_solution;
+  for (const Correspondence& c : Match(sweep, imu, t0_s, t1_s, T_world_start, ex, map, &at_solution)) {
+    r.close_matches += std::abs(SweepResidual(c, ex, nullptr)) < 0.05;
+  }
   if (report) *report = r;
   return ex;
 }

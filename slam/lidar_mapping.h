@@ -56,6 +56,9 @@ struct MappingReport {
   int edge_matches = 0;
   int plane_matches = 0;
   bool registered = false;  // false: empty map, or too few correspondences (prior kept)
+  // Correspondences within 5 cm at the solution, after matching again there: how well the sweep
+  // fits the map, comparable between starting points.
+  int close_matches = 0;
   LmReport lm;
 };
 
@@ -66,6 +69,9 @@ class LidarMapping {
   // The sweep's start correction e and motion x over [t0_s, t1_s] ([e; x]), from the body pose
   // T_world_start at t0, the odometry's guess x0 and the motion prior: the sweep started at T_world_start T(e)
   // and ended at T_world_start T(e) T(x). Nothing is added to the map.
+  // Registration is started from x0 and, when it differs, from the prior's mean; the start that
+  // ends with more close matches wins (a poor odometry guess in a fast turn can lead the solver
+  // to a wrong minimum).
   Vector12d Register(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s, double t1_s,
                      const Pose3& T_world_start, const Vector6d& x0, const MotionPrior& prior,
                      MappingReport* report) const;
@@ -80,6 +86,9 @@ class LidarMapping {
   std::vector<Correspondence> Match(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s,
                                     double t1_s, const Pose3& T_world_start, const Vector12d& ex,
                                     const Local& map, MappingReport* report) const;
+  Vector12d RegisterFrom(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s,
+                         double t1_s, const Pose3& T_world_start, const Vector6d& x0,
+                         const MotionPrior& prior, const Local& map, MappingReport* report) const;
   Vector12d PriorMean(const MotionPrior& prior) const;
   Matrix12d PriorInformation(size_t correspondences, const MotionPrior& prior) const;
   bool LineAt(const KdTree& tree, const Eigen::Vector3d& p, Correspondence* c) const;
