@@ -24,6 +24,10 @@ SlamSession::SlamSession(const scenario::Scenario& scenario, const sim::Simulati
       loam_(std::make_unique<slam::Loam>(scenario::ResolvedSlamConfig(scenario), rig_.mount(),
                                          BodyPose(sim))),
       estimate_(out_dir + "/estimate.tum") {
+  if (scenario.output.octomap_resolution_m > 0.0) {
+    occupancy_ = std::make_unique<OccupancyMap>(scenario.output.octomap_resolution_m,
+                                                scenario.output.octomap_max_range_m, 5);
+  }
   Write({{sim.time_s(), BodyPose(sim)}});
 }
 
@@ -34,6 +38,9 @@ void SlamSession::Observe(const sim::Simulation& sim) {
   for (const sensors::ServoSample& s : streams.servo) loam_->AddServo(s);
   for (const sensors::LidarScan& s : streams.scans) loam_->AddScan(s);
   Write(loam_->TakePoses());
+  for (const slam::RegisteredSweep& sweep : loam_->TakeSweeps()) {
+    if (occupancy_) occupancy_->Insert(sweep);
+  }
 }
 
 void SlamSession::Write(const std::vector<slam::PoseEstimate>& poses) {
@@ -49,6 +56,14 @@ void SlamSession::Finish(const std::string& out_dir) {
   loam_->Finish();
   Write(loam_->TakePoses());
   estimate_.Close();
+  std::vector<Eigen::Vector3d> map = loam_->mapping().edge_map().AllPoints();
+  const std::vector<Eigen::Vector3d> planes = loam_->mapping().plane_map().AllPoints();
+  map.insert(map.end(), planes.begin(), planes.end());
+  WritePcd(out_dir + "/map.pcd", map);
+  for (const slam::RegisteredSweep& sweep : loam_->TakeSweeps()) {
+    if (occupancy_) occupancy_->Insert(sweep);
+  }
+  if (occupancy_) occupancy_->Write(out_dir + "/map.bt");
   const slam::SlamStats& st = loam_->stats();
   nlohmann::json events = nlohmann::json::array();
   for (const slam::SlamEvent& e : loam_->events()) events.push_back({{"t_s", e.t_s}, {"what", e.what}});

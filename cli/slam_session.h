@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "cli/map_files.h"
 #include "metrics/tum_trajectory.h"
 #include "scenarios/scenario.h"
 #include "sensors/sensor_rig.h"
@@ -22,7 +23,8 @@ class SlamSession {
               const std::string& out_dir);
 
   void Observe(const sim::Simulation& sim);
-  // Ends the last sweep, closes estimate.tum and writes slam.json.
+  // Ends the last sweep, closes estimate.tum and writes slam.json, map.pcd (the registered feature
+  // map) and map.bt (the OctoMap, unless its resolution is 0).
   void Finish(const std::string& out_dir);
   const slam::Loam& loam() const { return *loam_; }
   const sensors::SensorRig& rig() const { return rig_; }
@@ -33,6 +35,7 @@ class SlamSession {
   sensors::SensorRig rig_;
   std::unique_ptr<slam::Loam> loam_;
   metrics::TumWriter estimate_;
+  std::unique_ptr<OccupancyMap> occupancy_;
   double written_until_s_ = -1.0;
 };
 

@@ -175,6 +175,10 @@ ConfigSchema Bind(Scenario* s) {
 
   c.Number("output.ground_truth_rate_hz", &s->output.ground_truth_rate_hz, 1.0, 10000.0,
            "rate of ground_truth.tum [Hz]; must divide the physics rate");
+  c.Number("output.octomap_resolution_m", &s->output.octomap_resolution_m, 0.0, 10.0,
+           "voxel edge of the OctoMap map.bt [m]; 0 writes none");
+  c.Number("output.octomap_max_range_m", &s->output.octomap_max_range_m, 1.0, 60.0,
+           "rays are cut at this range when the OctoMap is built [m]");
   return c;
 }
 

@@ -17,6 +17,9 @@ namespace nodlab::scenario {
 struct OutputConfig {
   // Rate of ground_truth.tum [Hz]; must divide the physics rate.
   double ground_truth_rate_hz = 200.0;
+  // OctoMap map.bt: voxel edge [m] (0 writes none) and the range rays are cut at [m].
+  double octomap_resolution_m = 0.1;
+  double octomap_max_range_m = 20.0;
 };
 
 struct Scenario {

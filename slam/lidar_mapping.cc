@@ -1,5 +1,8 @@
 #include "slam/lidar_mapping.h"
 
+#include <cstdint>
+#include <unordered_set>
+
 #include <Eigen/Eigenvalues>
 
 namespace nodlab::slam {
@@ -25,6 +28,21 @@ Neighbourhood Analyse(const KdTree& tree, const std::vector<int>& idx, int n) {
   h.eigenvalues = eig.eigenvalues();
   h.eigenvectors = eig.eigenvectors();
   return h;
+}
+
+// One point per voxel of the body frame, the first in time: LOAM's voxel filter on the current
+// sweep, deterministic.
+std::vector<FeaturePoint> Thin(const std::vector<FeaturePoint>& points, double voxel_m) {
+  std::unordered_set<uint64_t> seen;
+  std::vector<FeaturePoint> kept;
+  for (const FeaturePoint& f : points) {
+    const Eigen::Array3d cell = (f.p_body.array() / voxel_m).floor();
+    const uint64_t key = (static_cast<uint64_t>(static_cast<int64_t>(cell.x()) & 0x1FFFFF) << 42) |
+                         (static_cast<uint64_t>(static_cast<int64_t>(cell.y()) & 0x1FFFFF) << 21) |
+                         static_cast<uint64_t>(static_cast<int64_t>(cell.z()) & 0x1FFFFF);
+    if (seen.insert(key).second) kept.push_back(f);
+  }
+  return kept;
 }
 
 }  // namespace
@@ -112,21 +130,37 @@ Matrix12d LidarMapping::PriorInformation(size_t correspondences, const MotionPri
   return information;
 }
 
-Vector12d LidarMapping::Register(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s,
+Vector12d LidarMapping::Register(const SweepFeatures& sweep_in, const ImuSweep& imu, double t0_s,
                                  double t1_s, const Pose3& T_world_start, const Vector6d& x0,
                                  const MotionPrior& prior, MappingReport* report) const {
+  SweepFeatures thin;
+  thin.less_sharp = Thin(sweep_in.less_sharp, config_.sweep_edge_voxel_m);
+  thin.less_flat = Thin(sweep_in.less_flat, config_.sweep_plane_voxel_m);
+  const SweepFeatures& sweep = thin;
   const Eigen::Vector3d centre = T_world_start * MotionToPose(x0).translation();
   const Local map{KdTree(edge_map_.PointsNear(centre, config_.local_radius_m)),
                   KdTree(plane_map_.PointsNear(centre, config_.local_radius_m))};
+  // One round from each start, then the better one goes on.
   MappingReport best_report;
-  Vector12d best = RegisterFrom(sweep, imu, t0_s, t1_s, T_world_start, x0, prior, map, &best_report);
+  Vector12d best =
+      RegisterFrom(sweep, imu, t0_s, t1_s, T_world_start, x0, prior, map, 1, &best_report);
   if ((x0 - prior.mean).norm() > 1e-9) {
     MappingReport other_report;
-    const Vector12d other =
-        RegisterFrom(sweep, imu, t0_s, t1_s, T_world_start, prior.mean, prior, map, &other_report);
+    const Vector12d other = RegisterFrom(sweep, imu, t0_s, t1_s, T_world_start, prior.mean, prior,
+                                         map, 1, &other_report);
     if (other_report.close_matches > best_report.close_matches) {
       best = other;
       best_report = other_report;
+    }
+  }
+  if (best_report.registered && config_.rounds > 1) {
+    const Vector12d from = best;
+    MappingReport more;
+    const Vector12d refined = RegisterFrom(sweep, imu, t0_s, t1_s, T_world_start, Vector6d::Zero(),
+                                           prior, map, config_.rounds - 1, &more, &from);
+    if (more.registered) {
+      best = refined;
+      best_report = more;
     }
   }
   if (report) *report = best_report;
@@ -135,14 +169,14 @@ Vector12d LidarMapping::Register(const SweepFeatures& sweep, const ImuSweep& imu
 
 Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s,
                                      double t1_s, const Pose3& T_world_start, const Vector6d& x0,
-                                     const MotionPrior& prior, const Local& map,
-                                     MappingReport* report) const {
+                                     const MotionPrior& prior, const Local& map, int rounds,
+                                     MappingReport* report, const Vector12d* start) const {
   MappingReport r;
   Vector12d ex = Vector12d::Zero();
   ex.tail<6>() = x0;
+  if (start) ex = *start;
   const Vector12d guess = ex;
-  for (int round = 0; round < config_.rounds && map.edges.size() + map.planes.size() > 0;
-       ++round) {
+  for (int round = 0; round < rounds && map.edges.size() + map.planes.size() > 0; ++round) {
     MappingReport m;
     const std::vector<Correspondence> cs =
         Match(sweep, imu, t0_s, t1_s, T_world_start, ex, map, &m);

@@ -22,7 +22,7 @@ struct MappingConfig {
   VoxelMapConfig plane_map{0.10, 10.0, 500.0};
   // Map cubes whose centre lies within this distance of the vehicle are matched against [m].
   double local_radius_m = 30.0;
-  // Match-and-solve rounds.
+  // Match-and-solve rounds (the first from each of two starts).
   int rounds = 4;
   // Map neighbours per feature, and how far the farthest may be [m].
   int neighbours = 5;
@@ -31,6 +31,10 @@ struct MappingConfig {
   double edge_eigen_ratio = 3.0;
   // A plane needs every neighbour within this distance of the fitted plane [m].
   double plane_max_offset_m = 0.2;
+  // The sweep's own features are thinned to one per voxel of these sizes before matching (LOAM
+  // downsizes the current cloud too) [m].
+  double sweep_edge_voxel_m = 0.1;
+  double sweep_plane_voxel_m = 0.2;
   // Fewer correspondences than this and the sweep is degenerate: the prior is kept.
   int min_correspondences = 50;
   // Priors, weighed against the correspondences: those are not independent (one de-skew, one
@@ -42,7 +46,8 @@ struct MappingConfig {
   // mid-sweep).
   double start_sigma_m = 0.04;
   double start_sigma_rad = 0.014;
-  LmConfig lm;
+  // Each round re-matches, so a round needs few iterations.
+  LmConfig lm{8};
 };
 
 // What the sweep's motion should be before the map is consulted: from the velocity carried over
@@ -88,7 +93,8 @@ class LidarMapping {
                                     const Local& map, MappingReport* report) const;
   Vector12d RegisterFrom(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s,
                          double t1_s, const Pose3& T_world_start, const Vector6d& x0,
-                         const MotionPrior& prior, const Local& map, MappingReport* report) const;
+                         const MotionPrior& prior, const Local& map, int rounds,
+                         MappingReport* report, const Vector12d* start = nullptr) const;
   Vector12d PriorMean(const MotionPrior& prior) const;
   Matrix12d PriorInformation(size_t correspondences, const MotionPrior& prior) const;
   bool LineAt(const KdTree& tree, const Eigen::Vector3d& p, Correspondence* c) const;

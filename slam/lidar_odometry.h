@@ -32,14 +32,14 @@ struct ProjectedSweep {
 
 struct OdometryConfig {
   // Match-and-solve rounds per estimate (correspondences are found again in each).
-  int rounds = 4;
+  int rounds = 3;
   // Nearest candidates searched for j, l and m.
   int candidates = 20;
   // Scan lines apart that still count as neighbouring lines.
   int neighbour_lines = 3;
   // Farthest a correspondence may be [m].
   double max_match_distance_m = 1.0;
-  LmConfig lm;
+  LmConfig lm{6};
 };
 
 struct OdometryReport {

@@ -178,6 +178,9 @@ void Loam::FinishSweep(double t1_s) {
   const ProjectedSweep projected = ProjectToEnd(sweep_, imu, sweep_t0_s_, t1_s, x);
   odometry_.SetReference(projected);
   mapping_.Insert(projected, T_end);
+  RegisteredSweep done{t1_s, T_end, mount_.BodyFromLidar(0.0).translation(), projected.edges};
+  done.points_body.insert(done.points_body.end(), projected.planes.begin(), projected.planes.end());
+  sweeps_.push_back(std::move(done));
   ++stats_.sweeps;
   if (!report.registered && stats_.sweeps > 1) {
     ++stats_.mapping_unregistered;
@@ -206,6 +209,12 @@ void Loam::FinishSweep(double t1_s) {
 void Loam::Finish() {
   if (sweep_open_) FinishSweep(last_line_end_s_);
   sweep_open_ = false;
+}
+
+std::vector<RegisteredSweep> Loam::TakeSweeps() {
+  std::vector<RegisteredSweep> out = std::move(sweeps_);
+  sweeps_.clear();
+  return out;
 }
 
 std::vector<PoseEstimate> Loam::TakePoses() {

@@ -64,6 +64,14 @@ struct PoseEstimate {
   Pose3 T_world_body = Pose3::Identity();
 };
 
+// A sweep as it joined the map: its feature points de-skewed into the body frame at its end.
+struct RegisteredSweep {
+  double t_s = 0.0;
+  Pose3 T_world_body = Pose3::Identity();
+  Eigen::Vector3d lidar_origin_body = Eigen::Vector3d::Zero();  // where the beams came from
+  std::vector<Eigen::Vector3d> points_body;
+};
+
 // Something that went wrong, with its time; the pose carried on from the motion prior.
 struct SlamEvent {
   double t_s = 0.0;
@@ -91,6 +99,8 @@ class Loam {
   void Finish();
 
   std::vector<PoseEstimate> TakePoses();
+  // The sweeps registered since the last call, for map outputs (occupancy grids, logs).
+  std::vector<RegisteredSweep> TakeSweeps();
   // Told when each stage begins and ends (for benchmarks); null for none.
   void set_stage_observer(StageObserver* observer) { observer_ = observer; }
   const std::vector<SlamEvent>& events() const { return events_; }
@@ -135,6 +145,7 @@ class Loam {
 
   StageObserver* observer_ = nullptr;
   std::vector<PoseEstimate> poses_;
+  std::vector<RegisteredSweep> sweeps_;
   std::vector<SlamEvent> events_;
   SlamStats stats_;
 };

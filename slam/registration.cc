@@ -83,12 +83,23 @@ Vector6d SolveLm(const std::vector<Correspondence>& cs, const Vector6d& x0, cons
                           Vector6d::Zero(), config, report);
 }
 
-double SweepResidual(const Correspondence& c, const Vector12d& ex,
-                     Eigen::Matrix<double, 1, 12>* jacobian) {
+namespace {
+
+// What every correspondence shares at one parameter vector: the start correction's rotation
+// and its Jacobian.
+struct StartTerms {
+  Matrix3d Re;
+  Matrix3d dRe;  // -Re [.]x Jr(e) is applied as -Re * Hat(y) * Jr, so Jr is kept
+};
+
+StartTerms Start(const Vector12d& ex) { return {Exp(ex.head<3>()), RightJacobian(ex.head<3>())}; }
+
+double SweepResidualWith(const Correspondence& c, const Vector12d& ex, const StartTerms& st,
+                         Eigen::Matrix<double, 1, 12>* jacobian) {
   const Vector3d w = c.s * ex.segment<3>(6);
   const Matrix3d Rs = Exp(w);
   const Vector3d y = Rs * c.point + c.s * ex.tail<3>();  // after the motion, before the correction
-  const Matrix3d Re = Exp(ex.head<3>());
+  const Matrix3d& Re = st.Re;
   const Vector3d moved = Re * y + ex.segment<3>(3);
   const Vector3d v = moved - c.anchor;
   double d;
@@ -102,7 +113,7 @@ double SweepResidual(const Correspondence& c, const Vector12d& ex,
     grad = d > 1e-12 ? Eigen::RowVector3d(perp.transpose() / d) : Eigen::RowVector3d::Zero();
   }
   if (jacobian) {
-    jacobian->segment<3>(0) = grad * (-Re * Hat(y) * RightJacobian(ex.head<3>()));
+    jacobian->segment<3>(0) = grad * (-Re * Hat(y) * st.dRe);
     jacobian->segment<3>(3) = grad;
     const Eigen::RowVector3d grad_y = grad * Re;
     jacobian->segment<3>(6) = grad_y * (-Rs * Hat(c.point) * RightJacobian(w)) * c.s;
@@ -111,12 +122,27 @@ double SweepResidual(const Correspondence& c, const Vector12d& ex,
   return d;
 }
 
+}  // namespace
+
+double SweepResidual(const Correspondence& c, const Vector12d& ex,
+                     Eigen::Matrix<double, 1, 12>* jacobian) {
+  return SweepResidualWith(c, ex, Start(ex), jacobian);
+}
+
 Vector12d SolveSweepLm(const std::vector<Correspondence>& cs, const Vector12d& x0,
                        const Matrix12d& prior_information, const Vector12d& prior_mean,
                        const LmConfig& config, LmReport* report) {
   using Row12 = Eigen::Matrix<double, 1, 12>;
+  Vector12d cached = Vector12d::Constant(std::nan(""));
+  StartTerms terms = Start(Vector12d::Zero());
   const std::function<double(int, const Vector12d&, Row12*)> residual =
-      [&](int i, const Vector12d& ex, Row12* J) { return SweepResidual(cs[i], ex, J); };
+      [&](int i, const Vector12d& ex, Row12* J) {
+        if (ex.head<3>() != cached.head<3>()) {
+          cached = ex;
+          terms = Start(ex);
+        }
+        return SweepResidualWith(cs[i], ex, terms, J);
+      };
   return SolveRobustLm<12>(static_cast<int>(cs.size()), residual, x0, prior_information,
                            prior_mean, config, report);
 }

@@ -88,17 +88,20 @@ Eigen::Matrix<double, N, 1> SolveRobustLm(
     for (int i = 0; i < count; ++i) sum += robust_lm::Rho(residual(i, at, nullptr), c);
     return sum;
   };
+  std::vector<Row> jacobians(count);
   for (r.iterations = 0; r.iterations < config.max_iterations && count > 0; ++r.iterations) {
-    for (int i = 0; i < count; ++i) res[i] = residual(i, x, nullptr);
+    // One pass gives the residuals (for the cut-off) and their Jacobians.
+    for (int i = 0; i < count; ++i) res[i] = residual(i, x, &jacobians[i]);
     const double c = robust_lm::CutOff(res, r.iterations, config);
     Mat H = prior_information;
     Vec g = prior_information * (x - prior_mean);
+    double here = 0.5 * (x - prior_mean).dot(prior_information * (x - prior_mean));
     for (int i = 0; i < count; ++i) {
-      Row J;
-      const double e = residual(i, x, &J);
-      const double w = robust_lm::Weight(e, c);
-      H += w * J.transpose() * J;
-      g += w * J.transpose() * e;
+      const double w = robust_lm::Weight(res[i], c);
+      here += robust_lm::Rho(res[i], c);
+      if (w == 0.0) continue;
+      H.noalias() += w * jacobians[i].transpose() * jacobians[i];
+      g.noalias() += w * jacobians[i].transpose() * res[i];
     }
     if (r.iterations == 0) {
       const Eigen::SelfAdjointEigenSolver<Mat> eig(H);
@@ -114,7 +117,7 @@ Eigen::Matrix<double, N, 1> SolveRobustLm(
     Mat A = H;
     A.diagonal() += lambda * H.diagonal().cwiseMax(1e-9);
     const Vec step = keep * A.ldlt().solve(-g);
-    if (cost(x + step, c) <= cost(x, c)) {
+    if (cost(x + step, c) <= here) {
       x += step;
       lambda = std::max(lambda / 10.0, 1e-9);
       if (step.norm() < config.converged_step) {

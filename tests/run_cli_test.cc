@@ -35,6 +35,10 @@ TEST_CASE("the same scenario and seed give byte-identical files, and scenario.ya
         test::ReadFile(dir.File("c/ground_truth.tum")));
   CHECK_THAT(test::ReadFile(dir.File("a/flight.json")), Contains("\"status\": \"landed\""));
   CHECK_THAT(test::ReadFile(dir.File("a/timing.json")), Contains("\"realtime_factor\""));
+  // The maps: PCL's PCD of the feature map and OctoMap's binary tree.
+  CHECK_THAT(test::ReadFile(dir.File("a/map.pcd")), Contains("FIELDS x y z"));
+  CHECK_THAT(test::ReadFile(dir.File("a/map.bt")), StartsWith("# Octomap OcTree binary file"));
+  CHECK(test::ReadFile(dir.File("a/map.pcd")) == test::ReadFile(dir.File("b/map.pcd")));
 }
 
 TEST_CASE("ground_truth.tum holds the body pose at 200 Hz in TUM format") {

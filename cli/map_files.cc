@@ -1,0 +1,86 @@
+#include "cli/map_files.h"
+
+#include <algorithm>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include <octomap/OcTree.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+namespace nodlab::cli {
+
+void WritePcd(const std::string& path, const std::vector<Eigen::Vector3d>& points_world) {
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  cloud.reserve(points_world.size());
+  for (const Eigen::Vector3d& p : points_world) {
+    cloud.push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                  static_cast<float>(p.z())));
+  }
+  if (cloud.empty() || pcl::io::savePCDFileBinary(path, cloud) != 0) {
+    if (cloud.empty()) {
+      // PCL refuses an empty cloud; an empty map is still a valid (empty) file.
+      pcl::PCDWriter writer;
+      cloud.width = 0;
+      cloud.height = 1;
+      if (writer.writeASCII(path, cloud) == 0) return;
+    }
+    throw std::runtime_error(path + ": cannot write the point cloud");
+  }
+}
+
+struct OccupancyMap::Impl {
+  explicit Impl(double resolution_m) : tree(resolution_m) {}
+  octomap::OcTree tree;
+  double max_range_m = 20.0;
+  int ray_every = 5;
+  int sweeps = 0;
+};
+
+OccupancyMap::OccupancyMap(double resolution_m, double max_range_m, int ray_every)
+    : impl_(std::make_unique<Impl>(resolution_m)) {
+  impl_->max_range_m = max_range_m;
+  impl_->ray_every = std::max(1, ray_every);
+}
+
+OccupancyMap::~OccupancyMap() = default;
+
+void OccupancyMap::Insert(const slam::RegisteredSweep& sweep) {
+  octomap::Pointcloud cloud;
+  cloud.reserve(sweep.points_body.size());
+  for (const Eigen::Vector3d& p_body : sweep.points_body) {
+    const Eigen::Vector3d p = sweep.T_world_body * p_body;
+    cloud.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                    static_cast<float>(p.z()));
+  }
+  const Eigen::Vector3d o = sweep.T_world_body * sweep.lidar_origin_body;
+  if (impl_->sweeps++ % impl_->ray_every == 0) {
+    // Discretised: one ray per end voxel.
+    impl_->tree.insertPointCloud(cloud, octomap::point3d(o.x(), o.y(), o.z()), impl_->max_range_m,
+                                 /*lazy_eval=*/true, /*discretize=*/true);
+    return;
+  }
+  for (const octomap::point3d& p : cloud) {
+    if ((p - octomap::point3d(o.x(), o.y(), o.z())).norm() <= impl_->max_range_m) {
+      impl_->tree.updateNode(p, true, /*lazy_eval=*/true);
+    }
+  }
+}
+
+void OccupancyMap::Write(const std::string& path) {
+  impl_->tree.updateInnerOccupancy();
+  // OctoMap reports its progress on the standard streams; a run's output is ours.
+  std::ostringstream discard;
+  std::streambuf* out = std::cout.rdbuf(discard.rdbuf());
+  std::streambuf* err = std::cerr.rdbuf(discard.rdbuf());
+  const bool ok = impl_->tree.writeBinary(path);
+  std::cout.rdbuf(out);
+  std::cerr.rdbuf(err);
+  if (!ok) throw std::runtime_error(path + ": cannot write the OctoMap");
+}
+
+size_t OccupancyMap::leaf_count() const { return impl_->tree.getNumLeafNodes(); }
+
+}  // namespace nodlab::cli

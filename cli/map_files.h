@@ -1,0 +1,37 @@
+// The map outputs of a run: the registered feature map as a PCD point cloud, and an OctoMap
+// occupancy tree (free space from the rays of each registered sweep). PCL and OctoMap stay in
+// the .cc: their headers are heavy.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "slam/loam.h"
+
+namespace nodlab::cli {
+
+// Binary PCD with fields x y z. Throws std::runtime_error naming the file on failure.
+void WritePcd(const std::string& path, const std::vector<Eigen::Vector3d>& points_world);
+
+class OccupancyMap {
+ public:
+  // resolution_m: voxel edge; max_range_m: rays are cut there (free space beyond is unknown).
+  // Every sweep's points mark occupied voxels; free space is carved by the rays of every
+  // ray_every-th sweep only, since consecutive sweeps of a nodding sensor cover the same space
+  // and ray casting is most of the cost.
+  OccupancyMap(double resolution_m, double max_range_m, int ray_every);
+  ~OccupancyMap();
+  void Insert(const slam::RegisteredSweep& sweep);
+  // Writes the compact binary .bt; throws std::runtime_error naming the file on failure.
+  void Write(const std::string& path);
+  size_t leaf_count() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace nodlab::cli
