@@ -1,8 +1,10 @@
 #include "cli/map_files.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
-#include <iostream>
-#include <sstream>
+#include <cstdio>
 #include <stdexcept>
 
 #include <octomap/OcTree.h>
@@ -71,13 +73,19 @@ void OccupancyMap::Insert(const slam::RegisteredSweep& sweep) {
 
 void OccupancyMap::Write(const std::string& path) {
   impl_->tree.updateInnerOccupancy();
-  // OctoMap reports its progress on the standard streams; a run's output is ours.
-  std::ostringstream discard;
-  std::streambuf* out = std::cout.rdbuf(discard.rdbuf());
-  std::streambuf* err = std::cerr.rdbuf(discard.rdbuf());
+  // OctoMap reports its progress on stderr (C stdio), and a run's stderr carries our one-line
+  // errors: the library's descriptor 2 goes to /dev/null while it writes.
+  std::fflush(stderr);
+  const int saved = dup(STDERR_FILENO);
+  const int null = open("/dev/null", O_WRONLY);
+  if (saved >= 0 && null >= 0) dup2(null, STDERR_FILENO);
   const bool ok = impl_->tree.writeBinary(path);
-  std::cout.rdbuf(out);
-  std::cerr.rdbuf(err);
+  std::fflush(stderr);
+  if (saved >= 0) {
+    dup2(saved, STDERR_FILENO);
+    close(saved);
+  }
+  if (null >= 0) close(null);
   if (!ok) throw std::runtime_error(path + ": cannot write the OctoMap");
 }
 
