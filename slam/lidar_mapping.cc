@@ -176,10 +176,10 @@ Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, const ImuSweep&
   ex.tail<6>() = x0;
   if (start) ex = *start;
   const Vector12d guess = ex;
+  std::vector<Correspondence> last;
   for (int round = 0; round < rounds && map.edges.size() + map.planes.size() > 0; ++round) {
     MappingReport m;
-    const std::vector<Correspondence> cs =
-        Match(sweep, imu, t0_s, t1_s, T_world_start, ex, map, &m);
+    std::vector<Correspondence> cs = Match(sweep, imu, t0_s, t1_s, T_world_start, ex, map, &m);
     if (static_cast<int>(cs.size()) < config_.min_correspondences) {
       if (round == 0) r = m;  // else keep the last round that solved
       break;
@@ -188,12 +188,12 @@ Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, const ImuSweep&
                       &m.lm);
     m.registered = true;
     r = m;
+    last = std::move(cs);
   }
   if (!r.registered) ex = guess;
-  MappingReport at_solution;
-  for (const Correspondence& c : Match(sweep, imu, t0_s, t1_s, T_world_start, ex, map, &at_solution)) {
-    r.close_matches += std::abs(SweepResidual(c, ex, nullptr)) < 0.05;
-  }
+  // The last round's matches at the solution: cheaper than matching again, and as comparable
+  // between starts.
+  for (const Correspondence& c : last) r.close_matches += std::abs(SweepResidual(c, ex, nullptr)) < 0.05;
   if (report) *report = r;
   return ex;
 }
