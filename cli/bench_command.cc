@@ -1,25 +1,14 @@
 #include "cli/bench_command.h"
 
-#include <time.h>
-
 #include <chrono>
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
 
+#include "cli/cpu_time.h"
 #include "cli/prepared_run.h"
 
 namespace nodlab::cli {
-namespace {
-
-double ThreadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-}  // namespace
-
 int BenchSim(const std::string& scenario_path, bool json) {
   PreparedRun run = PrepareRun(scenario_path, {});
   const std::string& path = run.scenario.file;

@@ -1,14 +1,13 @@
 // `nodlab bench rays`: the LiDAR simulation's cost on the default indoor mission. The mission is
 // flown; at every scan the 1081 beam poses are interpolated from the recorded motion and cast
 // against the world and the airframe, and only that work is timed (thread CPU time).
-#include <time.h>
-
 #include <cstdio>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/bench_command.h"
+#include "cli/cpu_time.h"
 #include "cli/prepared_run.h"
 #include "sensors/lidar_mount.h"
 #include "sensors/motion_history.h"
@@ -18,12 +17,6 @@
 
 namespace nodlab::cli {
 namespace {
-
-double ThreadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 // The UTM-30LX fires 1081 steps every 25 ms.
 constexpr double kSensorStepsPerS = sensors::Utm30lx::kSteps / sensors::Utm30lx::kScanPeriodS;
@@ -59,9 +52,8 @@ double RecordNsPerStep(const std::vector<sensors::MotionSample>& samples) {
 
 RayFigures Measure(PreparedRun& run, double duration_s) {
   sim::Simulation& sim = *run.simulation;
-  const sensors::SensedWorld world(sim.model(), run.scenario.sensors.lidar_sees_airframe
-                                                    ? sim.vehicle().body_id
-                                                    : -1);
+  const sensors::SensedWorld world(
+      sim.model(), run.scenario.sensors.lidar_sees_airframe ? sim.vehicle().body_id : -1);
   const sensors::LidarMount mount = sensors::MountFromModel(sim.model(), sim.vehicle());
   sensors::Utm30lxModel lidar(run.scenario.sensors.lidar, &world, run.scenario.seed);
   sensors::MotionHistory history(0.1);

@@ -1,8 +1,6 @@
 // `nodlab bench slam`: the SLAM core's cost. The default mission's sensor stream is generated
 // once and kept in memory; then LOAM alone runs over it on one thread, timed by thread CPU time
 // per stage through the core's stage hook (the core itself reads no clock).
-#include <time.h>
-
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -11,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/bench_command.h"
+#include "cli/cpu_time.h"
 #include "cli/prepared_run.h"
 #include "sensors/lidar_mount.h"
 #include "sensors/sensor_rig.h"
@@ -18,12 +17,6 @@
 
 namespace nodlab::cli {
 namespace {
-
-double ThreadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 // Resident-set high-water mark so far [MB], from the kernel's own account.
 double PeakRssMb() {
@@ -69,7 +62,8 @@ Recording Record(PreparedRun& run) {
     sim.Step();
     rig.Observe(sim);
     sensors::SensorStreams s = rig.Drain();
-    if (!s.scans.empty() || !s.servo.empty() || !s.imu.empty()) rec.per_step.push_back(std::move(s));
+    if (!s.scans.empty() || !s.servo.empty() || !s.imu.empty())
+      rec.per_step.push_back(std::move(s));
   }
   rec.sim_s = sim.time_s();
   return rec;
@@ -114,8 +108,9 @@ int BenchSlam(const std::string& scenario_path, bool json) {
     std::printf("%s\n", j.dump().c_str());
     return kExitOk;
   }
-  std::printf("nodlab bench slam: LOAM + IMU compensator on %s, %.1f s of sensor data, one thread\n",
-              run.scenario.file.c_str(), rec.sim_s);
+  std::printf(
+      "nodlab bench slam: LOAM + IMU compensator on %s, %.1f s of sensor data, one thread\n",
+      run.scenario.file.c_str(), rec.sim_s);
   std::printf("  %-40s %10.2f\n", "CPU per sensor second [ms]", per_s(cpu_s));
   std::printf("  %-40s %10.2f\n", "  features (assembly, eq. 1)",
               j["features_ms_per_sensor_s"].get<double>());

@@ -52,7 +52,8 @@ void AddBench(CLI::App& app, BenchOptions& options, int& result) {
                 "print one JSON object (key realtime_factor) instead of a table");
   sim->callback([&] { result = nodlab::cli::BenchSim(options.scenario, options.json); });
   CLI::App* rays = bench->add_subcommand(
-      "rays", "LiDAR rays per CPU second on the indoor mission, per-ray pose interpolation included");
+      "rays",
+      "LiDAR rays per CPU second on the indoor mission, per-ray pose interpolation included");
   rays->add_option("--scenario", options.scenario,
                    "scenario to fly (default: scenarios/indoor_loop.yaml)");
   rays->add_option("--duration", options.duration_s, "seconds of the mission to scan (default 30)")
@@ -60,14 +61,14 @@ void AddBench(CLI::App& app, BenchOptions& options, int& result) {
   rays->add_flag("--json", options.json, "print one JSON object (key rays_per_s)");
   CLI::App* slam = bench->add_subcommand(
       "slam", "SLAM core CPU per second of sensor data, by stage, and peak memory, one thread");
-  slam->add_option("--scenario", options.scenario,
-                   "scenario whose sensor stream is recorded (default: scenarios/indoor_loop.yaml)");
+  slam->add_option(
+      "--scenario", options.scenario,
+      "scenario whose sensor stream is recorded (default: scenarios/indoor_loop.yaml)");
   slam->add_flag("--json", options.json,
                  "print one JSON object (cpu_ms_per_sensor_s, realtime_factor, peak_rss_mb)");
   slam->callback([&] { result = nodlab::cli::BenchSlam(options.scenario, options.json); });
-  rays->callback([&] {
-    result = nodlab::cli::BenchRays(options.scenario, options.duration_s, options.json);
-  });
+  rays->callback(
+      [&] { result = nodlab::cli::BenchRays(options.scenario, options.duration_s, options.json); });
 }
 
 void AddScan(CLI::App& app, nodlab::cli::ScanOptions& scan, int& result) {

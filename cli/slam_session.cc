@@ -66,7 +66,8 @@ void SlamSession::Finish(const std::string& out_dir) {
   if (occupancy_) occupancy_->Write(out_dir + "/map.bt");
   const slam::SlamStats& st = loam_->stats();
   nlohmann::json events = nlohmann::json::array();
-  for (const slam::SlamEvent& e : loam_->events()) events.push_back({{"t_s", e.t_s}, {"what", e.what}});
+  for (const slam::SlamEvent& e : loam_->events())
+    events.push_back({{"t_s", e.t_s}, {"what", e.what}});
   const nlohmann::json j = {{"scans", st.scans},
                             {"sweeps", st.sweeps},
                             {"odometry_runs", st.odometry_runs},

@@ -65,8 +65,7 @@ void BindImu(ConfigSchema* c, sensors::ImuConfig* i, sensors::VibrationConfig* v
   c->Flag("imu.vibration", &v->enabled, "servo-reversal vibration on the accelerometer");
   c->Number("imu.vibration_frequency_hz", &v->frequency_hz, 1.0, 70.0,
             "structural mode the reversals excite [Hz] (below the 75 Hz IMU Nyquist)");
-  c->Number("imu.vibration_damping", &v->damping_ratio, 0.0, 0.99,
-            "damping ratio of that mode");
+  c->Number("imu.vibration_damping", &v->damping_ratio, 0.0, 0.99, "damping ratio of that mode");
   c->Number("imu.vibration_gain_mps2_per_radps", &v->gain_mps2_per_radps, 0.0, 10.0,
             "burst peak per rad/s of servo rate change at a reversal [m/s^2 per rad/s]");
 }

@@ -9,8 +9,8 @@
 
 #include "scenarios/config_schema.h"
 #include "sensors/sensor_rig.h"
-#include "slam/loam.h"
 #include "sim/simulation.h"
+#include "slam/loam.h"
 
 namespace nodlab::scenario {
 

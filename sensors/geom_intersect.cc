@@ -64,8 +64,7 @@ void OfferCaps(double r, double h, const Vector3d& o, const Vector3d& d, Nearest
   }
 }
 
-std::optional<LocalHit> IntersectPlane(const Vector3d& size, const Vector3d& o,
-                                       const Vector3d& d) {
+std::optional<LocalHit> IntersectPlane(const Vector3d& size, const Vector3d& o, const Vector3d& d) {
   if (d.z() >= 0.0) return std::nullopt;  // parallel, or seen from below
   const double t = -o.z() / d.z();
   if (t < 0.0) return std::nullopt;
@@ -104,7 +103,8 @@ std::optional<LocalHit> IntersectShape(Shape shape, const Vector3d& size, const 
     case Shape::kEllipsoid:
       return IntersectEllipsoid(size, origin, dir);
     case Shape::kSphere:
-      OfferSphere(Vector3d::Zero(), r, origin, dir, [](const Vector3d&) { return true; }, &nearest);
+      OfferSphere(
+          Vector3d::Zero(), r, origin, dir, [](const Vector3d&) { return true; }, &nearest);
       break;
     case Shape::kCylinder:
       OfferTube(r, h, origin, dir, &nearest);
@@ -112,10 +112,12 @@ std::optional<LocalHit> IntersectShape(Shape shape, const Vector3d& size, const 
       break;
     case Shape::kCapsule:
       OfferTube(r, h, origin, dir, &nearest);
-      OfferSphere(Vector3d(0, 0, h), r, origin, dir,
-                  [h](const Vector3d& p) { return p.z() >= h; }, &nearest);
-      OfferSphere(Vector3d(0, 0, -h), r, origin, dir,
-                  [h](const Vector3d& p) { return p.z() <= -h; }, &nearest);
+      OfferSphere(
+          Vector3d(0, 0, h), r, origin, dir, [h](const Vector3d& p) { return p.z() >= h; },
+          &nearest);
+      OfferSphere(
+          Vector3d(0, 0, -h), r, origin, dir, [h](const Vector3d& p) { return p.z() <= -h; },
+          &nearest);
       break;
   }
   return nearest.hit;

@@ -15,9 +15,8 @@ void MotionHistory::Add(const MotionSample& sample) {
 
 MotionSample MotionHistory::At(double t_s) const {
   assert(Covers(t_s));
-  const auto after = std::lower_bound(
-      samples_.begin(), samples_.end(), t_s,
-      [](const MotionSample& s, double t) { return s.t_s < t; });
+  const auto after = std::lower_bound(samples_.begin(), samples_.end(), t_s,
+                                      [](const MotionSample& s, double t) { return s.t_s < t; });
   if (after == samples_.begin()) return *after;
   return Interpolate(*(after - 1), *after, t_s);
 }
@@ -38,7 +37,8 @@ MotionSample Interpolate(const MotionSample& a, const MotionSample& b, double t_
   s.p_world_body = a.p_world_body + w * (b.p_world_body - a.p_world_body);
   // Same hemisphere, so the blend takes the short way.
   const double sign = a.q_world_body.dot(b.q_world_body) < 0.0 ? -1.0 : 1.0;
-  s.q_world_body.coeffs() = (1.0 - w) * a.q_world_body.coeffs() + sign * w * b.q_world_body.coeffs();
+  s.q_world_body.coeffs() =
+      (1.0 - w) * a.q_world_body.coeffs() + sign * w * b.q_world_body.coeffs();
   s.q_world_body.normalize();
   s.servo_angle_rad = a.servo_angle_rad + w * (b.servo_angle_rad - a.servo_angle_rad);
   return s;

@@ -34,20 +34,26 @@ struct AnalyticGeom {
 };
 
 std::optional<LocalHit> CastAnalytic(const AnalyticGeom& g, const Vector3d& o, const Vector3d& d) {
-  std::optional<LocalHit> hit = IntersectShape(g.shape, g.size, g.R.transpose() * (o - g.p),
-                                               g.R.transpose() * d);
+  std::optional<LocalHit> hit =
+      IntersectShape(g.shape, g.size, g.R.transpose() * (o - g.p), g.R.transpose() * d);
   if (hit) hit->normal = g.R * hit->normal;
   return hit;
 }
 
 std::optional<Shape> AnalyticShape(int type) {
   switch (type) {
-    case mjGEOM_PLANE: return Shape::kPlane;
-    case mjGEOM_SPHERE: return Shape::kSphere;
-    case mjGEOM_CAPSULE: return Shape::kCapsule;
-    case mjGEOM_CYLINDER: return Shape::kCylinder;
-    case mjGEOM_ELLIPSOID: return Shape::kEllipsoid;
-    default: return std::nullopt;
+    case mjGEOM_PLANE:
+      return Shape::kPlane;
+    case mjGEOM_SPHERE:
+      return Shape::kSphere;
+    case mjGEOM_CAPSULE:
+      return Shape::kCapsule;
+    case mjGEOM_CYLINDER:
+      return Shape::kCylinder;
+    case mjGEOM_ELLIPSOID:
+      return Shape::kEllipsoid;
+    default:
+      return std::nullopt;
   }
 }
 
@@ -74,9 +80,8 @@ void IntersectCallback(const RTCIntersectFunctionNArguments* args) {
   for (unsigned i = 0; i < args->N; ++i) {
     if (args->valid[i] != -1) continue;
     const RTCRay ray = rtcGetRayFromRayN(rays, args->N, i);
-    const std::optional<LocalHit> hit =
-        CastAnalytic(*g, Vector3d(ray.org_x, ray.org_y, ray.org_z),
-                     Vector3d(ray.dir_x, ray.dir_y, ray.dir_z));
+    const std::optional<LocalHit> hit = CastAnalytic(*g, Vector3d(ray.org_x, ray.org_y, ray.org_z),
+                                                     Vector3d(ray.dir_x, ray.dir_y, ray.dir_z));
     if (!hit || hit->distance < ray.tnear || hit->distance > ray.tfar) continue;
     RTCRayN_tfar(rays, args->N, i) = static_cast<float>(hit->distance);
     RTCHit h;
@@ -186,7 +191,8 @@ void RayScene::Impl::AddGeom(const mjModel* m, int geom, const Matrix3d& R, cons
 
 void RayScene::Impl::Commit() {
   for (const Eigen::Vector3i& f : faces) {
-    face_normal.push_back((verts[f[1]] - verts[f[0]]).cross(verts[f[2]] - verts[f[0]]).normalized());
+    face_normal.push_back(
+        (verts[f[1]] - verts[f[0]]).cross(verts[f[2]] - verts[f[0]]).normalized());
   }
   if (!faces.empty()) {
     RTCGeometry eg = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -235,8 +241,8 @@ std::unique_ptr<RayScene::Impl> BuildScene(const mjModel* m, int weld_body) {
   auto impl = std::make_unique<RayScene::Impl>();
   mjData* d = mj_makeData(m);
   mj_kinematics(m, d);
-  const Matrix3d R_world_body = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
-      d->xmat + 9 * weld_body);
+  const Matrix3d R_world_body =
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * weld_body);
   const Vector3d p_world_body(d->xpos[3 * weld_body], d->xpos[3 * weld_body + 1],
                               d->xpos[3 * weld_body + 2]);
   try {
@@ -326,9 +332,10 @@ void RayScene::CastBatch(const Vector3d* origins, const Vector3d* dirs, const do
       const int k = first + static_cast<int>(i);
       hits[k].reset();
       if (packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
-      const RayHit hit = impl_->Refine(
-          packet.hit.geomID[i], packet.hit.primID[i], packet.ray.tfar[i],
-          Vector3d(packet.hit.Ng_x[i], packet.hit.Ng_y[i], packet.hit.Ng_z[i]), origins[k], dirs[k]);
+      const RayHit hit =
+          impl_->Refine(packet.hit.geomID[i], packet.hit.primID[i], packet.ray.tfar[i],
+                        Vector3d(packet.hit.Ng_x[i], packet.hit.Ng_y[i], packet.hit.Ng_z[i]),
+                        origins[k], dirs[k]);
       if (hit.distance_m >= 0.0 && hit.distance_m <= max_range_m[k]) hits[k] = hit;
     }
   }

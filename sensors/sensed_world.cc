@@ -4,8 +4,7 @@
 
 namespace nodlab::sensors {
 
-SensedWorld::SensedWorld(const mjModel* m, int vehicle_body_id)
-    : world_(RayScene::StaticWorld(m)) {
+SensedWorld::SensedWorld(const mjModel* m, int vehicle_body_id) : world_(RayScene::StaticWorld(m)) {
   if (vehicle_body_id >= 0) vehicle_ = RayScene::RigidBody(m, vehicle_body_id);
   reflectivity_.resize(m->ngeom);
   opacity_.resize(m->ngeom);
@@ -17,9 +16,8 @@ SensedWorld::SensedWorld(const mjModel* m, int vehicle_body_id)
   }
 }
 
-std::optional<BeamHit> SensedWorld::Cast(const BeamOrigin& origin,
-                                         const Eigen::Vector3d& dir_lidar, double min_range_m,
-                                         double max_range_m) const {
+std::optional<BeamHit> SensedWorld::Cast(const BeamOrigin& origin, const Eigen::Vector3d& dir_lidar,
+                                         double min_range_m, double max_range_m) const {
   const Eigen::Vector3d dir_world = origin.T_world_lidar.linear() * dir_lidar;
   std::optional<RayHit> hit =
       world_.Cast(origin.T_world_lidar.translation(), dir_world, min_range_m, max_range_m);
@@ -27,8 +25,8 @@ std::optional<BeamHit> SensedWorld::Cast(const BeamOrigin& origin,
   if (vehicle_) {
     const Eigen::Vector3d dir_body = origin.T_body_lidar.linear() * dir_lidar;
     const double reach = hit ? hit->distance_m : max_range_m;
-    if (std::optional<RayHit> own = vehicle_->Cast(origin.T_body_lidar.translation(), dir_body,
-                                                   min_range_m, reach)) {
+    if (std::optional<RayHit> own =
+            vehicle_->Cast(origin.T_body_lidar.translation(), dir_body, min_range_m, reach)) {
       hit = own;
       dir_hit_frame = dir_body;
     }

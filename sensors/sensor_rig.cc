@@ -31,8 +31,7 @@ SensorRig::SensorRig(const sim::Simulation& sim, const SensorConfig& config, uin
   const mjtNum* g = sim.model()->opt.gravity;
   gravity_world_mps2_ = Eigen::Vector3d(g[0], g[1], g[2]);
   previous_ = Sample(sim);
-  previous_v_world_mps_ =
-      Eigen::Vector3d(sim.data()->qvel + sim.vehicle().root_qvel_adr);
+  previous_v_world_mps_ = Eigen::Vector3d(sim.data()->qvel + sim.vehicle().root_qvel_adr);
   history_.Add(previous_);
 }
 
@@ -59,7 +58,8 @@ void SensorRig::ObserveImu(const sim::Simulation& sim, const MotionSample& now) 
   const Eigen::Vector3d v_world(qvel + adr);
   const Eigen::Vector3d a_world = (v_world - previous_v_world_mps_) / dt_s;
   previous_v_world_mps_ = v_world;
-  const Eigen::Quaterniond q_mid = Interpolate(previous_, now, previous_.t_s + 0.5 * dt_s).q_world_body;
+  const Eigen::Quaterniond q_mid =
+      Interpolate(previous_, now, previous_.t_s + 0.5 * dt_s).q_world_body;
   ImuTruth truth;
   truth.t_s = now.t_s;
   truth.dt_s = dt_s;

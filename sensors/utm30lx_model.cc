@@ -51,8 +51,8 @@ LidarScan Utm30lxModel::Scan(double t_start_s, uint64_t scan_index,
   ScanRandom rng(SplitMix64(seed_ ^ SplitMix64(scan_index)));
   LidarScan scan;
   scan.t_s = t_start_s;
-  scan.timestamp_ms = static_cast<uint32_t>(static_cast<uint64_t>(std::floor(t_start_s * 1e3)) &
-                                            0xFFFFFFu);
+  scan.timestamp_ms =
+      static_cast<uint32_t>(static_cast<uint64_t>(std::floor(t_start_s * 1e3)) & 0xFFFFFFu);
   scan.echo_count = config_.multi_echo ? Utm30lx::kMaxEchoes : 1;
   scan.range_m.assign(Utm30lx::kSteps * scan.echo_count, 0.0f);
   scan.intensity.assign(Utm30lx::kSteps * scan.echo_count, 0u);
@@ -88,13 +88,11 @@ std::optional<BeamHit> Utm30lxModel::CastBeam(const BeamOrigin& origin, const Ei
 // through it (its far side included) to whatever lies behind.
 std::optional<BeamHit> Utm30lxModel::PassTranslucent(const BeamOrigin& origin,
                                                      const Eigen::Vector3d& dir,
-                                                     std::optional<BeamHit> hit,
-                                                     ScanRandom* rng) {
+                                                     std::optional<BeamHit> hit, ScanRandom* rng) {
   int passed_geom = -1;
   while (hit && config_.translucency) {
     const double opacity = world_->opacity(hit->geom_id);
-    if (hit->geom_id != passed_geom &&
-        (opacity >= 1.0 || rng->Uniform() < opacity)) {
+    if (hit->geom_id != passed_geom && (opacity >= 1.0 || rng->Uniform() < opacity)) {
       return hit;
     }
     passed_geom = hit->geom_id;
@@ -104,9 +102,9 @@ std::optional<BeamHit> Utm30lxModel::PassTranslucent(const BeamOrigin& origin,
   return hit;
 }
 
-// Three rays across the footprint (centre and both rims), grouped into surfaces nearest first. A surface's range is
-// that of the ray nearest the beam's centre, so a steep surface is not biased by its curvature
-// in range; rays at grazing incidence block the beam but return no light.
+// Three rays across the footprint (centre and both rims), grouped into surfaces nearest first. A
+// surface's range is that of the ray nearest the beam's centre, so a steep surface is not biased by
+// its curvature in range; rays at grazing incidence block the beam but return no light.
 Utm30lxModel::Echoes Utm30lxModel::FootprintEchoes(const BeamOrigin& origin, double angle_rad,
                                                    ScanRandom* rng) {
   // Centre and rims: with the footprint one step wide, every edge between two steps falls within
@@ -166,8 +164,7 @@ Utm30lxModel::Echoes Utm30lxModel::FootprintEchoes(const BeamOrigin& origin, dou
   return one;
 }
 
-void Utm30lxModel::Report(const Echoes& echoes, int step, ScanRandom* rng,
-                          LidarScan* scan) {
+void Utm30lxModel::Report(const Echoes& echoes, int step, ScanRandom* rng, LidarScan* scan) {
   int slot = 0;
   for (int k = 0; k < echoes.count; ++k) {
     const Echo& echo = echoes.echo[k];

@@ -11,8 +11,8 @@ namespace {
 
 Pose3 Interpolate(const Pose3& a, const Pose3& b, double w) {
   Pose3 T = Pose3::Identity();
-  T.linear() = Eigen::Quaterniond(a.linear()).slerp(w, Eigen::Quaterniond(b.linear()))
-                   .toRotationMatrix();
+  T.linear() =
+      Eigen::Quaterniond(a.linear()).slerp(w, Eigen::Quaterniond(b.linear())).toRotationMatrix();
   T.translation() = a.translation() + w * (b.translation() - a.translation());
   return T;
 }
@@ -45,7 +45,8 @@ ImuCompensator::ImuCompensator(const ImuCompensatorConfig& config)
 void ImuCompensator::Add(const sensors::ImuSample& sample) {
   const double t = sample.t_s + config_.time_offset_s;
   if (!samples_.empty() && t <= samples_.back().t_s) return;
-  samples_.push_back({t, sample.q_world_body, filter_.Filter(sample.accel_mps2), sample.accel_mps2});
+  samples_.push_back(
+      {t, sample.q_world_body, filter_.Filter(sample.accel_mps2), sample.accel_mps2});
 }
 
 bool ImuCompensator::Covers(double t_s) const {

@@ -50,36 +50,43 @@ std::vector<FeaturePoint> Thin(const std::vector<FeaturePoint>& points, double v
 LidarMapping::LidarMapping(const MappingConfig& config)
     : config_(config), edge_map_(config.edge_map), plane_map_(config.plane_map) {}
 
-// A line through the point's map neighbours, if they form one; c gets anchor and axis (world).
-bool LidarMapping::LineAt(const KdTree& tree, const Eigen::Vector3d& p, Correspondence* c) const {
-  std::vector<int> idx;
-  std::vector<double> d2;
+// The point's k nearest map neighbours, analysed, if they are all close enough.
+std::optional<LidarMapping::Nearby> LidarMapping::NeighboursOf(const KdTree& tree,
+                                                               const Eigen::Vector3d& p) const {
+  Nearby n;
   const int k = config_.neighbours;
   const double max = config_.max_neighbour_distance_m;
-  if (tree.Nearest(p, k, &idx, &d2) < k || d2[k - 1] > max * max) return false;
-  const Neighbourhood h = Analyse(tree, idx, k);
-  if (h.eigenvalues[2] < config_.edge_eigen_ratio * h.eigenvalues[1]) return false;
+  if (tree.Nearest(p, k, &n.indices, &n.squared_m2) < k || n.squared_m2[k - 1] > max * max) {
+    return std::nullopt;
+  }
+  const Neighbourhood h = Analyse(tree, n.indices, k);
+  n.centroid = h.centroid;
+  n.eigenvalues = h.eigenvalues;
+  n.eigenvectors = h.eigenvectors;
+  return n;
+}
+
+// A line through the point's map neighbours, if they form one; c gets anchor and axis (world).
+bool LidarMapping::LineAt(const KdTree& tree, const Eigen::Vector3d& p, Correspondence* c) const {
+  const std::optional<Nearby> h = NeighboursOf(tree, p);
+  if (!h || h->eigenvalues[2] < config_.edge_eigen_ratio * h->eigenvalues[1]) return false;
   c->kind = Correspondence::Kind::kLine;
-  c->anchor = h.centroid;
-  c->axis = h.eigenvectors.col(2);
+  c->anchor = h->centroid;
+  c->axis = h->eigenvectors.col(2);
   return true;
 }
 
 bool LidarMapping::PlaneAt(const KdTree& tree, const Eigen::Vector3d& p, Correspondence* c) const {
-  std::vector<int> idx;
-  std::vector<double> d2;
-  const int k = config_.neighbours;
-  const double max = config_.max_neighbour_distance_m;
-  if (tree.Nearest(p, k, &idx, &d2) < k || d2[k - 1] > max * max) return false;
-  const Neighbourhood h = Analyse(tree, idx, k);
-  const Eigen::Vector3d normal = h.eigenvectors.col(0);
-  for (int i = 0; i < k; ++i) {
-    if (std::abs((tree.points()[idx[i]] - h.centroid).dot(normal)) > config_.plane_max_offset_m) {
+  const std::optional<Nearby> h = NeighboursOf(tree, p);
+  if (!h) return false;
+  const Eigen::Vector3d normal = h->eigenvectors.col(0);
+  for (int i : h->indices) {
+    if (std::abs((tree.points()[i] - h->centroid).dot(normal)) > config_.plane_max_offset_m) {
       return false;
     }
   }
   c->kind = Correspondence::Kind::kPlane;
-  c->anchor = h.centroid;
+  c->anchor = h->centroid;
   c->axis = normal;
   return true;
 }
@@ -193,7 +200,8 @@ Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, const ImuSweep&
   if (!r.registered) ex = guess;
   // The last round's matches at the solution: cheaper than matching again, and as comparable
   // between starts.
-  for (const Correspondence& c : last) r.close_matches += std::abs(SweepResidual(c, ex, nullptr)) < 0.05;
+  for (const Correspondence& c : last)
+    r.close_matches += std::abs(SweepResidual(c, ex, nullptr)) < 0.05;
   if (report) *report = r;
   return ex;
 }

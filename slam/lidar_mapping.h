@@ -4,11 +4,14 @@
 // sweep ended by a prior: the sweep is de-skewed by the very motion the map supports. (LOAM
 // registers a sweep already de-skewed by the odometry; with a nodding sensor, which sees floor
 // and ceiling at opposite ends of each sweep, an error in the start pose then comes back
-// amplified, with alternating sign, sweep after sweep.) Each feature's neighbours in the map are analysed by their covariance:
-// one dominant eigenvalue makes an edge line, one small eigenvalue a planar patch; the pose is
-// then refined by robust Levenberg-Marquardt on the distances, and the sweep joins the map,
-// voxel-filtered (edges 5 cm, planes 10 cm) and bounded to a 500 m cube.
+// amplified, with alternating sign, sweep after sweep.) Each feature's neighbours in the map are
+// analysed by their covariance: one dominant eigenvalue makes an edge line, one small eigenvalue a
+// planar patch; the pose is then refined by robust Levenberg-Marquardt on the distances, and the
+// sweep joins the map, voxel-filtered (edges 5 cm, planes 10 cm) and bounded to a 500 m cube.
 #pragma once
+
+#include <optional>
+#include <vector>
 
 #include "slam/kd_tree.h"
 #include "slam/lidar_odometry.h"
@@ -72,8 +75,8 @@ class LidarMapping {
   explicit LidarMapping(const MappingConfig& config);
 
   // The sweep's start correction e and motion x over [t0_s, t1_s] ([e; x]), from the body pose
-  // T_world_start at t0, the odometry's guess x0 and the motion prior: the sweep started at T_world_start T(e)
-  // and ended at T_world_start T(e) T(x). Nothing is added to the map.
+  // T_world_start at t0, the odometry's guess x0 and the motion prior: the sweep started at
+  // T_world_start T(e) and ended at T_world_start T(e) T(x). Nothing is added to the map.
   // Registration is started from x0 and, when it differs, from the prior's mean; the start that
   // ends with more close matches wins (a poor odometry guess in a fast turn can lead the solver
   // to a wrong minimum).
@@ -91,12 +94,20 @@ class LidarMapping {
   std::vector<Correspondence> Match(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s,
                                     double t1_s, const Pose3& T_world_start, const Vector12d& ex,
                                     const Local& map, MappingReport* report) const;
-  Vector12d RegisterFrom(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s,
-                         double t1_s, const Pose3& T_world_start, const Vector6d& x0,
-                         const MotionPrior& prior, const Local& map, int rounds,
-                         MappingReport* report, const Vector12d* start = nullptr) const;
+  Vector12d RegisterFrom(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s, double t1_s,
+                         const Pose3& T_world_start, const Vector6d& x0, const MotionPrior& prior,
+                         const Local& map, int rounds, MappingReport* report,
+                         const Vector12d* start = nullptr) const;
   Vector12d PriorMean(const MotionPrior& prior) const;
   Matrix12d PriorInformation(size_t correspondences, const MotionPrior& prior) const;
+  struct Nearby {
+    std::vector<int> indices;
+    std::vector<double> squared_m2;
+    Eigen::Vector3d centroid;
+    Eigen::Vector3d eigenvalues;   // ascending
+    Eigen::Matrix3d eigenvectors;  // columns, matching
+  };
+  std::optional<Nearby> NeighboursOf(const KdTree& tree, const Eigen::Vector3d& p) const;
   bool LineAt(const KdTree& tree, const Eigen::Vector3d& p, Correspondence* c) const;
   bool PlaneAt(const KdTree& tree, const Eigen::Vector3d& p, Correspondence* c) const;
 

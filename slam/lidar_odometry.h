@@ -16,7 +16,7 @@ namespace nodlab::slam {
 struct FeaturePoint {
   Eigen::Vector3d p_body;  // at the point's own instant
   double t_s = 0.0;
-  int line = 0;            // scan-line number, consecutive in time
+  int line = 0;  // scan-line number, consecutive in time
 };
 
 struct SweepFeatures {
@@ -62,9 +62,8 @@ class LidarOdometry {
                     const Vector6d& x0, OdometryReport* report) const;
 
  private:
-  std::vector<Correspondence> Match(const SweepFeatures& current, const ImuSweep& imu,
-                                    double t0_s, double t_s, const Vector6d& x,
-                                    OdometryReport* report) const;
+  std::vector<Correspondence> Match(const SweepFeatures& current, const ImuSweep& imu, double t0_s,
+                                    double t_s, const Vector6d& x, OdometryReport* report) const;
 
   OdometryConfig config_;
   KdTree edge_tree_, plane_tree_;

@@ -119,9 +119,10 @@ MotionPrior Loam::Predict(double t1_s, const ImuSweep& imu) const {
   prior.mean.head<3>() = with_imu && config_.imu.orientation
                              ? Vector6d(PoseToMotion(imu.end_motion())).head<3>()
                              : Eigen::Vector3d(last_motion_.head<3>() * T / last_duration_s_);
-  prior.mean.tail<3>() = velocity_mps_ * T + (with_imu ? imu.displacement_m : Eigen::Vector3d::Zero());
-  const double rad = with_imu && config_.imu.orientation ? config_.motion_sigma_imu_rad
-                                                         : config_.motion_sigma_rad;
+  prior.mean.tail<3>() =
+      velocity_mps_ * T + (with_imu ? imu.displacement_m : Eigen::Vector3d::Zero());
+  const double rad =
+      with_imu && config_.imu.orientation ? config_.motion_sigma_imu_rad : config_.motion_sigma_rad;
   const double m = with_imu ? config_.motion_sigma_imu_m : config_.motion_sigma_m;
   prior.sigma << rad, rad, rad, m, m, m;
   return prior;
@@ -149,8 +150,8 @@ void Loam::RunOdometry(double t_s) {
   ++stats_.odometry_runs;
   if (report.edge_matches + report.plane_matches < 10) {
     ++stats_.odometry_unmatched;
-    Log(t_s, Format("odometry: %.0f correspondences, motion prior kept", report.plane_matches +
-                                                                           report.edge_matches));
+    Log(t_s, Format("odometry: %.0f correspondences, motion prior kept",
+                    report.plane_matches + report.edge_matches));
     x = guess;
   } else if (report.lm.degenerate_directions > 0) {
     ++stats_.odometry_degenerate;

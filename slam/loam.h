@@ -82,8 +82,8 @@ struct SlamStats {
   int scans = 0;
   int sweeps = 0;
   int odometry_runs = 0;
-  int odometry_degenerate = 0;   // solved with a direction left to the prior
-  int odometry_unmatched = 0;    // too few correspondences: the prior was kept
+  int odometry_degenerate = 0;  // solved with a direction left to the prior
+  int odometry_unmatched = 0;   // too few correspondences: the prior was kept
   int mapping_degenerate = 0;
   int mapping_unregistered = 0;  // too few correspondences: the odometry pose was kept
 };
@@ -138,7 +138,7 @@ class Loam {
   // The last sweep's motion and duration: the constant-velocity prior.
   Vector6d last_motion_ = Vector6d::Zero();
   double last_duration_s_ = 1.0;
-  Vector6d partial_ = Vector6d::Zero();  // latest odometry within the sweep
+  Vector6d partial_ = Vector6d::Zero();                     // latest odometry within the sweep
   Eigen::Vector3d velocity_mps_ = Eigen::Vector3d::Zero();  // at the sweep's start, body frame
   double partial_t_s_ = 0.0;
   Pose3 T_world_sweep_start_;  // mapping pose of the body at the sweep's start

@@ -13,6 +13,24 @@ using Eigen::Vector3d;
 using Row6 = Eigen::Matrix<double, 1, 6>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
+namespace {
+
+// Distance from the moved point to the line, or signed distance to the plane, and its gradient
+// with respect to the moved point.
+double Distance(const Correspondence& c, const Vector3d& moved, Eigen::RowVector3d* grad) {
+  const Vector3d v = moved - c.anchor;
+  if (c.kind == Correspondence::Kind::kPlane) {
+    *grad = c.axis.transpose();
+    return v.dot(c.axis);
+  }
+  const Vector3d perp = v - v.dot(c.axis) * c.axis;
+  const double d = perp.norm();
+  *grad = d > 1e-12 ? Eigen::RowVector3d(perp.transpose() / d) : Eigen::RowVector3d::Zero();
+  return d;
+}
+
+}  // namespace
+
 Vector3d ApplyMotion(const Vector6d& x, double s, const Vector3d& p) {
   return Exp(s * x.head<3>()) * p + s * x.tail<3>();
 }
@@ -57,17 +75,8 @@ double Residual(const Correspondence& c, const Vector6d& x, Row6* jacobian) {
   const Vector3d w = c.s * x.head<3>();
   const Matrix3d R = Exp(w);
   const Vector3d moved = R * c.point + c.s * x.tail<3>();
-  const Vector3d v = moved - c.anchor;
-  double d;
   Eigen::RowVector3d grad;  // d(distance)/d(moved point)
-  if (c.kind == Correspondence::Kind::kPlane) {
-    d = v.dot(c.axis);
-    grad = c.axis.transpose();
-  } else {
-    const Vector3d perp = v - v.dot(c.axis) * c.axis;
-    d = perp.norm();
-    grad = d > 1e-12 ? Eigen::RowVector3d(perp.transpose() / d) : Eigen::RowVector3d::Zero();
-  }
+  const double d = Distance(c, moved, &grad);
   if (jacobian) {
     jacobian->head<3>() = grad * (-R * Hat(c.point) * RightJacobian(w)) * c.s;
     jacobian->tail<3>() = grad * c.s;
@@ -101,17 +110,8 @@ double SweepResidualWith(const Correspondence& c, const Vector12d& ex, const Sta
   const Vector3d y = Rs * c.point + c.s * ex.tail<3>();  // after the motion, before the correction
   const Matrix3d& Re = st.Re;
   const Vector3d moved = Re * y + ex.segment<3>(3);
-  const Vector3d v = moved - c.anchor;
-  double d;
   Eigen::RowVector3d grad;
-  if (c.kind == Correspondence::Kind::kPlane) {
-    d = v.dot(c.axis);
-    grad = c.axis.transpose();
-  } else {
-    const Vector3d perp = v - v.dot(c.axis) * c.axis;
-    d = perp.norm();
-    grad = d > 1e-12 ? Eigen::RowVector3d(perp.transpose() / d) : Eigen::RowVector3d::Zero();
-  }
+  const double d = Distance(c, moved, &grad);
   if (jacobian) {
     jacobian->segment<3>(0) = grad * (-Re * Hat(y) * st.dRe);
     jacobian->segment<3>(3) = grad;
@@ -143,8 +143,8 @@ Vector12d SolveSweepLm(const std::vector<Correspondence>& cs, const Vector12d& x
         }
         return SweepResidualWith(cs[i], ex, terms, J);
       };
-  return SolveRobustLm<12>(static_cast<int>(cs.size()), residual, x0, prior_information,
-                           prior_mean, config, report);
+  return SolveRobustLm<12>(static_cast<int>(cs.size()), residual, x0, prior_information, prior_mean,
+                           config, report);
 }
 
 }  // namespace nodlab::slam

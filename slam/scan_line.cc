@@ -20,8 +20,8 @@ std::optional<ScanLine> AssembleScanLine(const sensors::LidarScan& scan, const S
     if (r <= 0.0f || r < config.min_range_m) continue;
     const double t = scan.StepTime(i);
     const double a = sensors::Utm30lx::StepAngleRad(i);
-    const Eigen::Vector3d p =
-        mount.BodyFromLidar(servo.AngleAt(t)) * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0);
+    const Eigen::Vector3d p = mount.BodyFromLidar(servo.AngleAt(t)) *
+                              Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0);
     const bool on_airframe = (p.array() >= config.self_box_min_m.array()).all() &&
                              (p.array() <= config.self_box_max_m.array()).all();
     if (on_airframe) continue;

@@ -21,9 +21,9 @@ struct ScanPoint {
 };
 
 struct ScanLine {
-  double t_s = 0.0;                // step 0's instant
-  Eigen::Vector3d origin_body;     // the optical centre at mid-scan, body frame
-  std::vector<ScanPoint> points;   // returns only, in step order
+  double t_s = 0.0;               // step 0's instant
+  Eigen::Vector3d origin_body;    // the optical centre at mid-scan, body frame
+  std::vector<ScanPoint> points;  // returns only, in step order
 };
 
 struct AssemblyConfig {

@@ -32,7 +32,8 @@ TEST_CASE("LOAM ends the room-turn mission within 0.6 m of the truth", "[slam]")
   for (const auto& p : loam.TakePoses()) poses.push_back(p);
   REQUIRE(sim.status() == sim::FlightStatus::kLanded);
   REQUIRE(poses.size() > 100);
-  const double end_error = (poses.back().T_world_body.translation() - sim.body_pose().p_world_m).norm();
+  const double end_error =
+      (poses.back().T_world_body.translation() - sim.body_pose().p_world_m).norm();
   INFO("end-point error " << end_error << " m after " << sim.stats().path_length_m << " m");
   CHECK(end_error < 0.6);
   // Poses go forward in time, one sweep per half-nod.

@@ -37,8 +37,8 @@ std::optional<std::pair<double, int>> MujocoRay(const mjModel* m, const mjData* 
                                                 const Vector3d& o, const Vector3d& dir,
                                                 bool with_static, int body_exclude) {
   int geom = -1;
-  const double t = mj_ray(m, d, o.data(), dir.data(), kSensedGroups, with_static ? 1 : 0,
-                          body_exclude, &geom);
+  const double t =
+      mj_ray(m, d, o.data(), dir.data(), kSensedGroups, with_static ? 1 : 0, body_exclude, &geom);
   if (t < 0.0 || t > kMaxRangeM) return std::nullopt;
   return std::make_pair(t, geom);
 }
@@ -60,9 +60,8 @@ void Compare(const std::optional<std::pair<double, int>>& truth,
 
 // Random rays from anywhere inside the world's static geometry's bounding box.
 Agreement CompareWorld(const std::string& world_file, int rays) {
-  const sim::WorldModel world =
-      sim::WorldModel::Load(test::SourcePath(world_file),
-                            test::SourcePath("sim/uav_hframe/hframe.xml"));
+  const sim::WorldModel world = sim::WorldModel::Load(
+      test::SourcePath(world_file), test::SourcePath("sim/uav_hframe/hframe.xml"));
   const mjModel* m = world.model();
   const sim::VehicleLayout v = sim::FindVehicle(m);
   mjData* d = mj_makeData(m);
@@ -117,8 +116,9 @@ TEST_CASE("Embree agrees with mj_ray within 0.1 mm in every shipped world", "[se
 
 TEST_CASE("the vehicle's own geometry, cast in the body frame, agrees with mj_ray", "[sensors]") {
   test::TempDir dir;
-  const sim::WorldModel world = sim::WorldModel::Load(
-      dir.Write("room.xml", test::BoxRoomWorld(3, 3)), test::SourcePath("sim/uav_hframe/hframe.xml"));
+  const sim::WorldModel world =
+      sim::WorldModel::Load(dir.Write("room.xml", test::BoxRoomWorld(3, 3)),
+                            test::SourcePath("sim/uav_hframe/hframe.xml"));
   const mjModel* m = world.model();
   const sim::VehicleLayout v = sim::FindVehicle(m);
   const int lidar_body = m->site_bodyid[v.lidar_site_id];

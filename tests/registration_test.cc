@@ -9,9 +9,9 @@
 #include "slam/registration.h"
 
 using namespace nodlab;
+using Eigen::Vector3d;
 using slam::Correspondence;
 using slam::Vector6d;
-using Eigen::Vector3d;
 
 namespace {
 
@@ -111,7 +111,8 @@ TEST_CASE("Levenberg-Marquardt recovers a known 6-DoF motion between two sweeps"
   for (const Sample& s : RoomSamples(600, &rng)) {
     Correspondence c = s.c;
     // The source point is where the sensor saw q before moving by `truth`, plus range noise.
-    c.point = slam::MotionToPose(truth).inverse() * s.q + Vector3d(noise(rng), noise(rng), noise(rng));
+    c.point =
+        slam::MotionToPose(truth).inverse() * s.q + Vector3d(noise(rng), noise(rng), noise(rng));
     cs.push_back(c);
   }
   // A few wrong matches, as a real matcher makes; the bisquare weights must ignore them.
@@ -155,10 +156,13 @@ TEST_CASE("a corridor leaves its long axis unconstrained, and LM keeps the prior
   for (int i = 0; i < 400; ++i) {
     Correspondence c;
     const int face = i % 4;
-    const Vector3d normal = face < 2 ? Vector3d(0, face ? 1 : -1, 0) : Vector3d(0, 0, face == 3 ? 1 : -1);
+    const Vector3d normal =
+        face < 2 ? Vector3d(0, face ? 1 : -1, 0) : Vector3d(0, 0, face == 3 ? 1 : -1);
     Vector3d q(20 * u(rng), 1.2 * u(rng), 1.5 * u(rng));
-    if (face < 2) q.y() = normal.y() * 1.2;
-    else q.z() = normal.z() * 1.5;
+    if (face < 2)
+      q.y() = normal.y() * 1.2;
+    else
+      q.z() = normal.z() * 1.5;
     c.anchor = q;
     c.axis = normal;
     c.point = slam::MotionToPose(truth).inverse() * q;

@@ -26,16 +26,6 @@ std::vector<Line> Parse(const std::string& out) {
   return lines;
 }
 
-double BoxDistance(double hx, double hy, double x, double y, double a) {
-  const double dx = std::cos(a), dy = std::sin(a);
-  double t = 1e9;
-  if (dx > 0) t = std::min(t, (hx - x) / dx);
-  if (dx < 0) t = std::min(t, (-hx - x) / dx);
-  if (dy > 0) t = std::min(t, (hy - y) / dy);
-  if (dy < 0) t = std::min(t, (-hy - y) / dy);
-  return t;
-}
-
 }  // namespace
 
 TEST_CASE("nodlab scan prints 1081 steps that match the room's analytic distances", "[sensors]") {
@@ -48,7 +38,8 @@ TEST_CASE("nodlab scan prints 1081 steps that match the room's analytic distance
   REQUIRE(lines.size() == 1081);
   for (const Line& l : lines) {
     CHECK(l.angle_rad == Approx((l.step - 540) * 0.25 * M_PI / 180.0).margin(1e-6));
-    CHECK(l.range_m == Approx(BoxDistance(8.0, 3.0, 0.5, 0.2, 0.3 + l.angle_rad)).margin(6e-4));
+    CHECK(l.range_m ==
+          Approx(test::BoxRoomDistance(8.0, 3.0, 0.5, 0.2, 0.3 + l.angle_rad)).margin(6e-4));
   }
   // Pitch tilts the beam down (R = Rz Ry Rx): step 540 meets the floor 1.5 / sin(0.3) away.
   const test::CliResult pitched = test::RunNodlab(
@@ -56,9 +47,8 @@ TEST_CASE("nodlab scan prints 1081 steps that match the room's analytic distance
   REQUIRE(pitched.exit_code == 0);
   CHECK(Parse(pitched.out).at(540).range_m == Approx(1.5 / std::sin(0.3)).margin(6e-4));
   // Roll turns the scan plane about the beam: rolled by 90 degrees, step 900 (+90) looks up.
-  const test::CliResult rolled = test::RunNodlab(
-      {"scan", room, "--lidar-pose", "0.5", "0.2", "1.5", "1.5707963267948966", "0", "0",
-       "--no-noise"});
+  const test::CliResult rolled = test::RunNodlab({"scan", room, "--lidar-pose", "0.5", "0.2", "1.5",
+                                                  "1.5707963267948966", "0", "0", "--no-noise"});
   REQUIRE(rolled.exit_code == 0);
   CHECK(Parse(rolled.out).at(900).range_m == Approx(1.5).margin(6e-4));  // ceiling at 3 m
 }
@@ -66,8 +56,8 @@ TEST_CASE("nodlab scan prints 1081 steps that match the room's analytic distance
 TEST_CASE("nodlab scan adds noise unless told not to, and a seed repeats it", "[sensors]") {
   test::TempDir dir;
   const std::string room = dir.Write("room.xml", test::BoxRoomWorld(4.0, 3.0));
-  const std::vector<std::string> base = {"scan", room, "--lidar-pose", "0", "0", "1.5",
-                                         "0",    "0",  "0"};
+  const std::vector<std::string> base = {"scan", room, "--lidar-pose", "0", "0", "1.5", "0",
+                                         "0",    "0"};
   auto with = [&](std::vector<std::string> extra) {
     std::vector<std::string> args = base;
     args.insert(args.end(), extra.begin(), extra.end());

@@ -14,24 +14,14 @@
 #include "tests/test_support.h"
 
 using namespace nodlab;
-using sensors::Utm30lx;
 using Eigen::Vector3d;
+using sensors::Utm30lx;
 
 namespace {
 
 constexpr double kHalfX = 6.0, kHalfY = 4.0;
 constexpr double kSpeedMps = 2.0, kYawRateRadps = 1.0;
 const Vector3d kLidarOnBody(0.28, 0.0, -0.02);
-
-double BoxDistance(double x, double y, double a) {
-  const double dx = std::cos(a), dy = std::sin(a);
-  double t = 1e9;
-  if (dx > 0) t = std::min(t, (kHalfX - x) / dx);
-  if (dx < 0) t = std::min(t, (-kHalfX - x) / dx);
-  if (dy > 0) t = std::min(t, (kHalfY - y) / dy);
-  if (dy < 0) t = std::min(t, (-kHalfY - y) / dy);
-  return t;
-}
 
 // The airframe flies along world x while yawing; the body origin at t.
 sensors::MotionSample Truth(double t) {
@@ -46,9 +36,9 @@ sensors::MotionSample Truth(double t) {
 
 TEST_CASE("a scan from a moving sensor shows the analytically expected distortion", "[sensors]") {
   test::TempDir dir;
-  const sim::WorldModel world = sim::WorldModel::Load(
-      dir.Write("room.xml", test::BoxRoomWorld(kHalfX, kHalfY)),
-      test::SourcePath("sim/uav_hframe/hframe.xml"));
+  const sim::WorldModel world =
+      sim::WorldModel::Load(dir.Write("room.xml", test::BoxRoomWorld(kHalfX, kHalfY)),
+                            test::SourcePath("sim/uav_hframe/hframe.xml"));
   const sensors::SensedWorld sensed(world.model(), -1);
   sensors::LidarConfig config;
   config.noise = config.quantise = config.mixed_pixels = false;
@@ -71,7 +61,8 @@ TEST_CASE("a scan from a moving sensor shows the analytically expected distortio
     const sensors::MotionSample s = Truth(moving.StepTime(i));
     const Vector3d o = s.p_world_body + s.q_world_body * kLidarOnBody;
     const double yaw = 0.2 + kYawRateRadps * moving.StepTime(i);
-    const double expected = BoxDistance(o.x(), o.y(), yaw + Utm30lx::StepAngleRad(i));
+    const double expected =
+        test::BoxRoomDistance(kHalfX, kHalfY, o.x(), o.y(), yaw + Utm30lx::StepAngleRad(i));
     worst = std::max(worst, std::abs(moving.Range(i) - expected));
     distortion = std::max(distortion, double{std::abs(moving.Range(i) - still.Range(i))});
   }
@@ -105,8 +96,8 @@ TEST_CASE("the mount read from the model places the optical centre where MuJoCo 
       const Eigen::Matrix3d R_world_body =
           Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * v.body_id);
       const Vector3d p_world_body(d->xpos + 3 * v.body_id);
-      const Eigen::Matrix3d R_world_site =
-          Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * v.lidar_site_id);
+      const Eigen::Matrix3d R_world_site = Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+          d->site_xmat + 9 * v.lidar_site_id);
       const Vector3d p_world_site(d->site_xpos + 3 * v.lidar_site_id);
       const Eigen::Isometry3d T = mount.BodyFromLidar(angle);
       CHECK((R_world_body * T.translation() + p_world_body - p_world_site).norm() < 1e-12);

@@ -3,9 +3,9 @@
 // self-returns from the airframe, and byte-identical streams for one seed.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <algorithm>
 #include <map>
 
 #include "cli/prepared_run.h"
@@ -116,7 +116,8 @@ TEST_CASE("the IMU's specific force and rate match MuJoCo's own acceleration of 
     // At the IMU site, whose axes are the body's (a body's own local frame is its inertial one).
     mj_objectAcceleration(m, d, mjOBJ_SITE, imu_site, acc, 1);
     accel_sum += Vector3d(acc + 3);
-    gyro_sum += Vector3d(run.simulation->data()->qvel + run.simulation->vehicle().root_qvel_adr + 3);
+    gyro_sum +=
+        Vector3d(run.simulation->data()->qvel + run.simulation->vehicle().root_qvel_adr + 3);
     ++steps;
     rig.Observe(*run.simulation);
     for (const sensors::ImuSample& s : rig.Drain().imu) {
@@ -175,7 +176,8 @@ TEST_CASE("each nod reversal adds a burst of the configured size to the accelero
 
 TEST_CASE("the LiDAR sees the airframe's own parts unless told not to", "[sensors]") {
   auto close_returns = [](bool sees) {
-    cli::PreparedRun run = RoomTurn({std::string("lidar.sees_airframe=") + (sees ? "true" : "false")});
+    cli::PreparedRun run =
+        RoomTurn({std::string("lidar.sees_airframe=") + (sees ? "true" : "false")});
     int n = 0;
     for (const sensors::LidarScan& scan : Fly(run, 6.0).scans) {
       if (scan.t_s < 4.0) continue;  // airborne, far from the floor

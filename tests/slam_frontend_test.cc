@@ -10,6 +10,7 @@
 #include "slam/scan_line.h"
 #include "slam/servo_track.h"
 #include "slam/sweep_detector.h"
+#include "tests/test_support.h"
 
 using namespace nodlab;
 using sensors::Ax18a;
@@ -56,8 +57,7 @@ TEST_CASE("sweeps are found at the servo's reversals in a quantised jittery stre
   CHECK(!track.Add({5.0, 512}));  // out of order
 }
 
-TEST_CASE("scan lines place returns on the airframe frame and drop the airframe itself",
-          "[slam]") {
+TEST_CASE("scan lines place returns on the airframe frame and drop the airframe itself", "[slam]") {
   sensors::LidarMount mount;
   mount.T_body_hinge.translation() = Eigen::Vector3d(0.28, 0, -0.02);
   mount.T_hinge_lidar.translation() = Eigen::Vector3d(0, 0, 0.02);
@@ -89,11 +89,7 @@ TEST_CASE("eq. (1) smoothness picks the corners of a box room as edges", "[slam]
   for (int i = 0; i < Utm30lx::kSteps; ++i) {
     const double a = Utm30lx::StepAngleRad(i);
     const double dx = std::cos(a), dy = std::sin(a);
-    double t = 1e9;
-    if (dx > 0) t = std::min(t, (hx - x0) / dx);
-    if (dx < 0) t = std::min(t, (-hx - x0) / dx);
-    if (dy > 0) t = std::min(t, (hy - y0) / dy);
-    if (dy < 0) t = std::min(t, (-hy - y0) / dy);
+    const double t = test::BoxRoomDistance(hx, hy, x0, y0, a);
     slam::ScanPoint p;
     p.step = i;
     p.range_m = static_cast<float>(t);
@@ -106,7 +102,8 @@ TEST_CASE("eq. (1) smoothness picks the corners of a box room as edges", "[slam]
   // The two front corners, within the 270 degree field.
   const double corner_angles[] = {std::atan2(hy - y0, hx - x0), std::atan2(-hy - y0, hx - x0)};
   for (double corner : corner_angles) {
-    const int step = Utm30lx::kFrontStep + static_cast<int>(std::lround(corner / Utm30lx::kStepAngleRad));
+    const int step =
+        Utm30lx::kFrontStep + static_cast<int>(std::lround(corner / Utm30lx::kStepAngleRad));
     bool found = false;
     for (int i : f.sharp) found |= std::abs(line.points[i].step - step) <= 1;
     INFO("corner at step " << step << ", smoothness " << f.smoothness[step]);
@@ -115,7 +112,8 @@ TEST_CASE("eq. (1) smoothness picks the corners of a box room as edges", "[slam]
   // Every sharp point is at a corner; every flat point is far from one.
   for (int i : f.sharp) {
     const Eigen::Vector3d& p = line.points[i].p_body;
-    const bool corner = std::abs(std::abs(p.x()) - hx) < 0.05 && std::abs(std::abs(p.y()) - hy) < 0.05;
+    const bool corner =
+        std::abs(std::abs(p.x()) - hx) < 0.05 && std::abs(std::abs(p.y()) - hy) < 0.05;
     CHECK(corner);
   }
   for (int i : f.flat) {

@@ -1,5 +1,8 @@
 #include "tests/test_support.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -60,6 +63,16 @@ CliResult RunNodlab(const std::vector<std::string>& args) {
   result.out = ReadFile(io.File("out"));
   result.err = ReadFile(io.File("err"));
   return result;
+}
+
+double BoxRoomDistance(double half_x, double half_y, double x, double y, double heading_rad) {
+  const double dx = std::cos(heading_rad), dy = std::sin(heading_rad);
+  double t = 1e9;
+  if (dx > 0) t = std::min(t, (half_x - x) / dx);
+  if (dx < 0) t = std::min(t, (-half_x - x) / dx);
+  if (dy > 0) t = std::min(t, (half_y - y) / dy);
+  if (dy < 0) t = std::min(t, (-half_y - y) / dy);
+  return t;
 }
 
 std::string BoxRoomWorld(double half_x, double half_y, const std::string& extra_geoms) {

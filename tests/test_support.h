@@ -36,6 +36,9 @@ CliResult RunNodlab(const std::vector<std::string>& args);
 
 std::string ReadFile(const std::string& path);
 
+// Distance from (x, y) along the heading to the walls of that box room, seen from inside.
+double BoxRoomDistance(double half_x, double half_y, double x, double y, double heading_rad);
+
 // A box room world: floor at z = 0, walls at |x| = half_x, |y| = half_y, ceiling at z = 3.
 std::string BoxRoomWorld(double half_x, double half_y, const std::string& extra_geoms = "");
 

@@ -13,8 +13,8 @@
 #include "tests/test_support.h"
 
 using namespace nodlab;
-using sensors::Utm30lx;
 using Eigen::Vector3d;
+using sensors::Utm30lx;
 
 namespace {
 
@@ -46,16 +46,6 @@ sensors::LidarConfig Exact() {
 }
 
 // Distance from (x, y) along heading a to the inside of the box |x| <= hx, |y| <= hy.
-double BoxDistance(double hx, double hy, double x, double y, double a) {
-  const double dx = std::cos(a), dy = std::sin(a);
-  double t = 1e9;
-  if (dx > 0) t = std::min(t, (hx - x) / dx);
-  if (dx < 0) t = std::min(t, (-hx - x) / dx);
-  if (dy > 0) t = std::min(t, (hy - y) / dy);
-  if (dy < 0) t = std::min(t, (-hy - y) / dy);
-  return t;
-}
-
 std::string Wall(const std::string& name, double x, double half_y, const std::string& rgba) {
   return "<geom name=\"" + name + "\" type=\"box\" size=\"0.05 " + std::to_string(half_y) +
          " 3\" pos=\"" + std::to_string(x + 0.05) + " 0 3\" rgba=\"" + rgba + "\"/>\n";
@@ -75,7 +65,8 @@ TEST_CASE("a still scan in a box room matches the analytic distance at every ste
     REQUIRE(scan.step_count() == Utm30lx::kSteps);
     double worst = 0.0;
     for (int i = 0; i < Utm30lx::kSteps; ++i) {
-      const double expected = BoxDistance(4.0, 2.5, x0, y0, yaw + Utm30lx::StepAngleRad(i));
+      const double expected =
+          test::BoxRoomDistance(4.0, 2.5, x0, y0, yaw + Utm30lx::StepAngleRad(i));
       worst = std::max(worst, std::abs(scan.Range(i) - expected));
       REQUIRE(scan.Intensity(i) > 0u);
     }
@@ -117,11 +108,12 @@ TEST_CASE("range noise has the configured sigma near and far", "[sensors]") {
 
 TEST_CASE("no return beyond 60 m, at grazing incidence, or inside 23 mm", "[sensors]") {
   test::TempDir dir;
-  const std::string world = "<mujoco><worldbody>" + Wall("ahead", 59.0, 200, "1 1 1 1") +
-                            "<geom name=\"side\" type=\"box\" size=\"100 0.05 3\" pos=\"0 1.05 3\"/>"
-                            "<geom name=\"close\" type=\"box\" size=\"0.05 0.05 3\" "
-                            "pos=\"-0.06 -0.015 3\"/>"
-                            "</worldbody></mujoco>";
+  const std::string world =
+      "<mujoco><worldbody>" + Wall("ahead", 59.0, 200, "1 1 1 1") +
+      "<geom name=\"side\" type=\"box\" size=\"100 0.05 3\" pos=\"0 1.05 3\"/>"
+      "<geom name=\"close\" type=\"box\" size=\"0.05 0.05 3\" "
+      "pos=\"-0.06 -0.015 3\"/>"
+      "</worldbody></mujoco>";
   Rig rig = LoadRig(dir, world);
   sensors::LidarConfig config = Exact();
   config.mixed_pixels = false;  // the footprint's rim would see past the side wall's far end
@@ -186,8 +178,8 @@ TEST_CASE("a beam straddling a depth edge gives mixed pixels, or two echoes on t
     for (int i = 0; i < Utm30lx::kSteps; ++i) {
       if (scan.Range(i, 1) == 0.0f) continue;
       ++two_echo_steps;
-      CHECK(scan.Range(i, 0) < 3.2f);  // the post's face, nearest first
-      CHECK(scan.Range(i, 1) > 7.9f);  // the wall behind
+      CHECK(scan.Range(i, 0) < 3.2f);                        // the post's face, nearest first
+      CHECK(scan.Range(i, 1) > 7.9f);                        // the wall behind
       CHECK(scan.Intensity(i, 0) < scan.Intensity(540, 0));  // each echo gets part of the light
     }
     CHECK(two_echo_steps >= 2);
@@ -217,9 +209,10 @@ TEST_CASE("a translucent pane stops the fraction of beams its alpha gives", "[se
 
 TEST_CASE("intensity grows with reflectivity and falls with incidence", "[sensors]") {
   test::TempDir dir;
-  Rig rig = LoadRig(dir, "<mujoco><worldbody>" + Wall("white", 3.0, 1.0, "0.9 0.9 0.9 1") +
-                             "<geom name=\"dark\" type=\"box\" size=\"0.05 30 3\" pos=\"-3.05 0 3\" "
-                             "rgba=\"0.2 0.2 0.2 1\"/></worldbody></mujoco>");
+  Rig rig =
+      LoadRig(dir, "<mujoco><worldbody>" + Wall("white", 3.0, 1.0, "0.9 0.9 0.9 1") +
+                       "<geom name=\"dark\" type=\"box\" size=\"0.05 30 3\" pos=\"-3.05 0 3\" "
+                       "rgba=\"0.2 0.2 0.2 1\"/></worldbody></mujoco>");
   sensors::Utm30lxModel lidar(Exact(), rig.sensed.get(), 1);
   const sensors::LidarScan scan = lidar.Scan(0, 0, StillAt(Vector3d(0, 0, 1.0), 0));
   const uint32_t white = scan.Intensity(540);
@@ -235,7 +228,8 @@ TEST_CASE("scans are byte-identical for one seed and differ for another", "[sens
   Rig rig = LoadRig(dir, test::BoxRoomWorld(4.0, 2.5));
   const auto origins = StillAt(Vector3d(0.2, 0.1, 1.2), 0.1);
   auto scan = [&](uint64_t seed) {
-    return sensors::Utm30lxModel(sensors::LidarConfig{}, rig.sensed.get(), seed).Scan(0, 7, origins);
+    return sensors::Utm30lxModel(sensors::LidarConfig{}, rig.sensed.get(), seed)
+        .Scan(0, 7, origins);
   };
   const sensors::LidarScan a = scan(42), b = scan(42), c = scan(43);
   REQUIRE(a.range_m.size() == b.range_m.size());
