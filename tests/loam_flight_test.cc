@@ -1,6 +1,6 @@
-// LOAM with the IMU compensator on a flown mission, against the simulator's ground truth: the
-// room-turn mission (sharp 90-180 degree turns at 1 rad/s in a 7 m x 6 m room) must end within
-// a few decimetres of the truth, from sensors with every error switched on.
+// LOAM with the IMU compensator on flown missions, against the simulator's ground truth, from
+// sensors with every error switched on: the room-turn mission (sharp 90-180 degree turns at
+// 1 rad/s in a 7 m x 6 m room) and the default indoor loop against the paper's 1% drift.
 #include <catch2/catch.hpp>
 
 #include "cli/prepared_run.h"
@@ -10,15 +10,23 @@
 
 using namespace nodlab;
 
-TEST_CASE("LOAM ends the room-turn mission within 0.6 m of the truth", "[slam]") {
-  cli::PreparedRun run = cli::PrepareRun(test::SourcePath("scenarios/room_turn.yaml"), {});
+namespace {
+
+struct FlownEstimate {
+  std::vector<slam::PoseEstimate> poses;
+  int sweeps = 0;
+  size_t plane_map_points = 0;
+};
+
+// Flies the mission with the sensors and LOAM attached, as `nodlab run` does.
+FlownEstimate FlyWithLoam(cli::PreparedRun& run) {
   sim::Simulation& sim = *run.simulation;
   sensors::SensorRig rig(sim, run.scenario.sensors, run.scenario.seed);
   slam::Pose3 start = slam::Pose3::Identity();
   start.linear() = sim.body_pose().q_world_body.toRotationMatrix();
   start.translation() = sim.body_pose().p_world_m;
   slam::Loam loam(scenario::ResolvedSlamConfig(run.scenario), rig.mount(), start);
-  std::vector<slam::PoseEstimate> poses;
+  FlownEstimate e;
   while (sim.running()) {
     sim.Step();
     rig.Observe(sim);
@@ -26,18 +34,41 @@ TEST_CASE("LOAM ends the room-turn mission within 0.6 m of the truth", "[slam]")
     for (const auto& x : s.imu) loam.AddImu(x);
     for (const auto& x : s.servo) loam.AddServo(x);
     for (const auto& x : s.scans) loam.AddScan(x);
-    for (const auto& p : loam.TakePoses()) poses.push_back(p);
+    for (const auto& p : loam.TakePoses()) e.poses.push_back(p);
   }
   loam.Finish();
-  for (const auto& p : loam.TakePoses()) poses.push_back(p);
+  for (const auto& p : loam.TakePoses()) e.poses.push_back(p);
+  e.sweeps = loam.stats().sweeps;
+  e.plane_map_points = loam.mapping().plane_map().size();
+  return e;
+}
+
+double EndError(const FlownEstimate& e, const sim::Simulation& sim) {
+  return (e.poses.back().T_world_body.translation() - sim.body_pose().p_world_m).norm();
+}
+
+}  // namespace
+
+TEST_CASE("LOAM ends the room-turn mission within 0.6 m of the truth", "[slam]") {
+  cli::PreparedRun run = cli::PrepareRun(test::SourcePath("scenarios/room_turn.yaml"), {});
+  const FlownEstimate e = FlyWithLoam(run);
+  const sim::Simulation& sim = *run.simulation;
   REQUIRE(sim.status() == sim::FlightStatus::kLanded);
-  REQUIRE(poses.size() > 100);
-  const double end_error =
-      (poses.back().T_world_body.translation() - sim.body_pose().p_world_m).norm();
-  INFO("end-point error " << end_error << " m after " << sim.stats().path_length_m << " m");
-  CHECK(end_error < 0.6);
+  REQUIRE(e.poses.size() > 100);
+  INFO("end-point error " << EndError(e, sim) << " m after " << sim.stats().path_length_m << " m");
+  CHECK(EndError(e, sim) < 0.6);
   // Poses go forward in time, one sweep per half-nod.
-  for (size_t k = 1; k < poses.size(); ++k) CHECK(poses[k].t_s > poses[k - 1].t_s);
-  CHECK(loam.stats().sweeps == Approx(sim.time_s()).margin(2));
-  CHECK(loam.mapping().plane_map().size() > 10000u);
+  for (size_t k = 1; k < e.poses.size(); ++k) CHECK(e.poses[k].t_s > e.poses[k - 1].t_s);
+  CHECK(e.sweeps == Approx(sim.time_s()).margin(2));
+  CHECK(e.plane_map_points > 10000u);
+}
+
+TEST_CASE("LOAM closes the default indoor loop within the paper's 1% drift", "[slam]") {
+  cli::PreparedRun run = cli::PrepareRun(test::SourcePath("scenarios/indoor_loop.yaml"), {});
+  const FlownEstimate e = FlyWithLoam(run);
+  const sim::Simulation& sim = *run.simulation;
+  REQUIRE(sim.status() == sim::FlightStatus::kLanded);
+  const double drift_pct = 100.0 * EndError(e, sim) / sim.stats().path_length_m;
+  INFO("loop-closure drift " << drift_pct << "% over " << sim.stats().path_length_m << " m");
+  CHECK(drift_pct < 1.0);
 }
