@@ -31,6 +31,7 @@ add_subdirectory(sensors)
 add_subdirectory(scenarios)
 add_subdirectory(metrics)
 add_subdirectory(cli)
+add_subdirectory(bench)
 
 option(NODLAB_BUILD_TESTS "Build the Catch2 test suite" ON)
 if(NODLAB_BUILD_TESTS)
