@@ -51,7 +51,8 @@ class SensedWorld {
   std::optional<RayScene> vehicle_;
   std::vector<double> reflectivity_;
   std::vector<double> opacity_;
-  // Scratch for CastFan.
+  // Scratch for CastFan, kept to avoid allocating per scan: CastFan is const but not safe to
+  // call from two threads on one SensedWorld (each sensor owns its own).
   mutable std::vector<Eigen::Vector3d> fan_origin_, fan_dir_;
   mutable std::vector<double> fan_max_;
   mutable std::vector<std::optional<RayHit>> fan_hit_;
