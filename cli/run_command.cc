@@ -151,8 +151,19 @@ int RunScenario(const RunOptions& options) {
               st.max_turn_rate_radps);
   std::printf("  max tracking error %.3f m, landed %.3f m from the take-off point\n",
               st.max_tracking_error_m, st.landing_error_m);
-  std::printf("  wrote %s/{scenario.yaml,ground_truth.tum,flight.json,timing.json}\n",
-              out.string().c_str());
+  if (slam) {
+    const slam::SlamStats& ss = slam->loam().stats();
+    std::printf("  SLAM: %d sweeps, %d degenerate or unmatched registrations (slam.json)\n",
+                ss.sweeps,
+                ss.odometry_degenerate + ss.odometry_unmatched + ss.mapping_degenerate +
+                    ss.mapping_unregistered);
+  }
+  std::printf("  wrote %s/{scenario.yaml,ground_truth.tum,flight.json,timing.json%s}\n",
+              out.string().c_str(),
+              !slam ? ""
+              : run.scenario.output.octomap_resolution_m > 0.0
+                  ? ",estimate.tum,slam.json,map.pcd,map.bt"
+                  : ",estimate.tum,slam.json,map.pcd");
   if (sim.status() != sim::FlightStatus::kLanded) {
     std::fprintf(stderr, "nodlab run: %s; kept what was recorded in %s\n", FailureLine(sim).c_str(),
                  out.string().c_str());
