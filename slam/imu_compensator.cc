@@ -22,6 +22,7 @@ Pose3 Interpolate(const Pose3& a, const Pose3& b, double w) {
 ImuSweep::ImuSweep(double t0_s, double t1_s, std::vector<double> t_s, std::vector<Pose3> motion)
     : t0_s_(t0_s), t1_s_(t1_s), t_s_(std::move(t_s)), motion_(std::move(motion)) {
   end_ = MotionAt(t1_s);
+  end_motion_ = PoseToMotion(end_);
 }
 
 Pose3 ImuSweep::MotionAt(double t_s) const {
@@ -36,7 +37,7 @@ Pose3 ImuSweep::MotionAt(double t_s) const {
 Pose3 ImuSweep::DeviationAt(double t_s) const {
   if (t_s_.empty()) return Pose3::Identity();
   const double s = (t_s - t0_s_) / (t1_s_ - t0_s_);
-  return MotionToPose(PoseToMotion(end_), s).inverse() * MotionAt(t_s);
+  return MotionToPose(end_motion_, s).inverse() * MotionAt(t_s);
 }
 
 ImuCompensator::ImuCompensator(const ImuCompensatorConfig& config)

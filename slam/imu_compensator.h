@@ -55,6 +55,7 @@ class ImuSweep {
   std::vector<double> t_s_;
   std::vector<Pose3> motion_;
   Pose3 end_ = Pose3::Identity();
+  Eigen::Matrix<double, 6, 1> end_motion_ = Eigen::Matrix<double, 6, 1>::Zero();  // of end_
 };
 
 class ImuCompensator {

@@ -93,17 +93,17 @@ bool LidarMapping::PlaneAt(const KdTree& tree, const Eigen::Vector3d& p, Corresp
 
 // Correspondences found in the world at the current motion, expressed in the body frame at the
 // sweep's start, where the motion is solved.
-std::vector<Correspondence> LidarMapping::Match(const SweepFeatures& sweep, const ImuSweep& imu,
-                                                double t0_s, double t1_s,
-                                                const Pose3& T_world_start, const Vector12d& ex,
-                                                const Local& map, MappingReport* report) const {
+std::vector<Correspondence> LidarMapping::Match(const SweepFeatures& sweep, double t0_s,
+                                                double t1_s, const Pose3& T_world_start,
+                                                const Vector12d& ex, const Local& map,
+                                                MappingReport* report) const {
   const Pose3 T_start_world = T_world_start.inverse();
   const Pose3 T_world_corrected = T_world_start * MotionToPose(ex.head<6>());
   const Vector6d x = ex.tail<6>();
   std::vector<Correspondence> cs;
   const auto add = [&](const FeaturePoint& f, bool edge) {
     const double s = t1_s > t0_s ? (f.t_s - t0_s) / (t1_s - t0_s) : 1.0;
-    const Eigen::Vector3d p = imu.active() ? imu.DeviationAt(f.t_s) * f.p_body : f.p_body;
+    const Eigen::Vector3d& p = f.p_body;
     const Eigen::Vector3d world = T_world_corrected * ApplyMotion(x, s, p);
     Correspondence c;
     if (!(edge ? LineAt(map.edges, world, &c) : PlaneAt(map.planes, world, &c))) return;
@@ -137,8 +137,8 @@ Matrix12d LidarMapping::PriorInformation(size_t correspondences, const MotionPri
   return information;
 }
 
-Vector12d LidarMapping::Register(const SweepFeatures& sweep_in, const ImuSweep& imu, double t0_s,
-                                 double t1_s, const Pose3& T_world_start, const Vector6d& x0,
+Vector12d LidarMapping::Register(const SweepFeatures& sweep_in, double t0_s, double t1_s,
+                                 const Pose3& T_world_start, const Vector6d& x0,
                                  const MotionPrior& prior, MappingReport* report) const {
   SweepFeatures thin;
   thin.less_sharp = Thin(sweep_in.less_sharp, config_.sweep_edge_voxel_m);
@@ -149,12 +149,11 @@ Vector12d LidarMapping::Register(const SweepFeatures& sweep_in, const ImuSweep& 
                   KdTree(plane_map_.PointsNear(centre, config_.local_radius_m))};
   // One round from each start, then the better one goes on.
   MappingReport best_report;
-  Vector12d best =
-      RegisterFrom(sweep, imu, t0_s, t1_s, T_world_start, x0, prior, map, 1, &best_report);
+  Vector12d best = RegisterFrom(sweep, t0_s, t1_s, T_world_start, x0, prior, map, 1, &best_report);
   if ((x0 - prior.mean).norm() > 1e-9) {
     MappingReport other_report;
-    const Vector12d other = RegisterFrom(sweep, imu, t0_s, t1_s, T_world_start, prior.mean, prior,
-                                         map, 1, &other_report);
+    const Vector12d other =
+        RegisterFrom(sweep, t0_s, t1_s, T_world_start, prior.mean, prior, map, 1, &other_report);
     if (other_report.close_matches > best_report.close_matches) {
       best = other;
       best_report = other_report;
@@ -163,7 +162,7 @@ Vector12d LidarMapping::Register(const SweepFeatures& sweep_in, const ImuSweep& 
   if (best_report.registered && config_.rounds > 1) {
     const Vector12d from = best;
     MappingReport more;
-    const Vector12d refined = RegisterFrom(sweep, imu, t0_s, t1_s, T_world_start, Vector6d::Zero(),
+    const Vector12d refined = RegisterFrom(sweep, t0_s, t1_s, T_world_start, Vector6d::Zero(),
                                            prior, map, config_.rounds - 1, &more, &from);
     if (more.registered) {
       best = refined;
@@ -174,8 +173,8 @@ Vector12d LidarMapping::Register(const SweepFeatures& sweep_in, const ImuSweep& 
   return best;
 }
 
-Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s,
-                                     double t1_s, const Pose3& T_world_start, const Vector6d& x0,
+Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, double t0_s, double t1_s,
+                                     const Pose3& T_world_start, const Vector6d& x0,
                                      const MotionPrior& prior, const Local& map, int rounds,
                                      MappingReport* report, const Vector12d* start) const {
   MappingReport r;
@@ -186,7 +185,7 @@ Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, const ImuSweep&
   std::vector<Correspondence> last;
   for (int round = 0; round < rounds && map.edges.size() + map.planes.size() > 0; ++round) {
     MappingReport m;
-    std::vector<Correspondence> cs = Match(sweep, imu, t0_s, t1_s, T_world_start, ex, map, &m);
+    std::vector<Correspondence> cs = Match(sweep, t0_s, t1_s, T_world_start, ex, map, &m);
     if (static_cast<int>(cs.size()) < config_.min_correspondences) {
       if (round == 0) r = m;  // else keep the last round that solved
       break;

@@ -80,7 +80,7 @@ class LidarMapping {
   // Registration is started from x0 and, when it differs, from the prior's mean; the start that
   // ends with more close matches wins (a poor odometry guess in a fast turn can lead the solver
   // to a wrong minimum).
-  Vector12d Register(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s, double t1_s,
+  Vector12d Register(const SweepFeatures& sweep, double t0_s, double t1_s,
                      const Pose3& T_world_start, const Vector6d& x0, const MotionPrior& prior,
                      MappingReport* report) const;
   void Insert(const ProjectedSweep& sweep, const Pose3& T_world_body);
@@ -91,10 +91,10 @@ class LidarMapping {
   struct Local {
     KdTree edges, planes;
   };
-  std::vector<Correspondence> Match(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s,
-                                    double t1_s, const Pose3& T_world_start, const Vector12d& ex,
+  std::vector<Correspondence> Match(const SweepFeatures& sweep, double t0_s, double t1_s,
+                                    const Pose3& T_world_start, const Vector12d& ex,
                                     const Local& map, MappingReport* report) const;
-  Vector12d RegisterFrom(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s, double t1_s,
+  Vector12d RegisterFrom(const SweepFeatures& sweep, double t0_s, double t1_s,
                          const Pose3& T_world_start, const Vector6d& x0, const MotionPrior& prior,
                          const Local& map, int rounds, MappingReport* report,
                          const Vector12d* start = nullptr) const;

@@ -8,11 +8,6 @@ namespace {
 
 double Fraction(double t, double t0, double t1) { return t1 > t0 ? (t - t0) / (t1 - t0) : 1.0; }
 
-// The point with the IMU's deviation from constant velocity taken out, ready for T(s x).
-Eigen::Vector3d Deskewed(const FeaturePoint& f, const ImuSweep& imu) {
-  return imu.active() ? imu.DeviationAt(f.t_s) * f.p_body : f.p_body;
-}
-
 }  // namespace
 
 void LidarOdometry::SetReference(const ProjectedSweep& reference) {
@@ -22,8 +17,8 @@ void LidarOdometry::SetReference(const ProjectedSweep& reference) {
   plane_lines_ = reference.plane_lines;
 }
 
-std::vector<Correspondence> LidarOdometry::Match(const SweepFeatures& current, const ImuSweep& imu,
-                                                 double t0_s, double t_s, const Vector6d& x,
+std::vector<Correspondence> LidarOdometry::Match(const SweepFeatures& current, double t0_s,
+                                                 double t_s, const Vector6d& x,
                                                  OdometryReport* report) const {
   std::vector<Correspondence> cs;
   std::vector<int> idx;
@@ -34,7 +29,7 @@ std::vector<Correspondence> LidarOdometry::Match(const SweepFeatures& current, c
   };
   for (const FeaturePoint& f : current.sharp) {
     const double s = Fraction(f.t_s, t0_s, t_s);
-    const Eigen::Vector3d p = Deskewed(f, imu);
+    const Eigen::Vector3d& p = f.p_body;
     const int n = edge_tree_.Nearest(ApplyMotion(x, s, p), config_.candidates, &idx, &d2);
     if (n < 2 || d2[0] > max2) continue;
     const int line_j = edge_lines_[idx[0]];
@@ -47,7 +42,7 @@ std::vector<Correspondence> LidarOdometry::Match(const SweepFeatures& current, c
   }
   for (const FeaturePoint& f : current.flat) {
     const double s = Fraction(f.t_s, t0_s, t_s);
-    const Eigen::Vector3d p = Deskewed(f, imu);
+    const Eigen::Vector3d& p = f.p_body;
     const int n = plane_tree_.Nearest(ApplyMotion(x, s, p), config_.candidates, &idx, &d2);
     if (n < 3 || d2[0] > max2) continue;
     const int line_j = plane_lines_[idx[0]];
@@ -67,13 +62,13 @@ std::vector<Correspondence> LidarOdometry::Match(const SweepFeatures& current, c
   return cs;
 }
 
-Vector6d LidarOdometry::Estimate(const SweepFeatures& current, const ImuSweep& imu, double t0_s,
-                                 double t_s, const Vector6d& x0, OdometryReport* report) const {
+Vector6d LidarOdometry::Estimate(const SweepFeatures& current, double t0_s, double t_s,
+                                 const Vector6d& x0, OdometryReport* report) const {
   OdometryReport r;
   Vector6d x = x0;
   for (int round = 0; round < config_.rounds; ++round) {
     r = OdometryReport{};
-    const std::vector<Correspondence> cs = Match(current, imu, t0_s, t_s, x, &r);
+    const std::vector<Correspondence> cs = Match(current, t0_s, t_s, x, &r);
     if (cs.size() < 10) break;
     x = SolveLm(cs, x, config_.lm, &r.lm);
   }
@@ -81,11 +76,26 @@ Vector6d LidarOdometry::Estimate(const SweepFeatures& current, const ImuSweep& i
   return x;
 }
 
-ProjectedSweep ProjectToEnd(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s,
-                            double t1_s, const Vector6d& x) {
+SweepFeatures Deskew(const SweepFeatures& sweep, const ImuSweep& imu, bool odometry_only) {
+  SweepFeatures out;
+  out.sharp = sweep.sharp;
+  out.flat = sweep.flat;
+  if (!odometry_only) {
+    out.less_sharp = sweep.less_sharp;
+    out.less_flat = sweep.less_flat;
+  }
+  if (!imu.active()) return out;
+  for (auto* points : {&out.sharp, &out.less_sharp, &out.flat, &out.less_flat}) {
+    for (FeaturePoint& f : *points) f.p_body = imu.DeviationAt(f.t_s) * f.p_body;
+  }
+  return out;
+}
+
+ProjectedSweep ProjectToEnd(const SweepFeatures& sweep, double t0_s, double t1_s,
+                            const Vector6d& x) {
   const Pose3 end_inverse = MotionToPose(x).inverse();
   const auto project = [&](const FeaturePoint& f) {
-    return end_inverse * ApplyMotion(x, Fraction(f.t_s, t0_s, t1_s), Deskewed(f, imu));
+    return end_inverse * ApplyMotion(x, Fraction(f.t_s, t0_s, t1_s), f.p_body);
   };
   ProjectedSweep out;
   for (const FeaturePoint& f : sweep.less_sharp) {

@@ -57,22 +57,28 @@ class LidarOdometry {
   bool has_reference() const { return edge_tree_.size() + plane_tree_.size() > 0; }
 
   // The motion x over [t0_s, t_s] (body at t -> body at t0) from the current sweep's sharp and
-  // flat points, starting from x0.
-  Vector6d Estimate(const SweepFeatures& current, const ImuSweep& imu, double t0_s, double t_s,
-                    const Vector6d& x0, OdometryReport* report) const;
+  // flat points (de-skewed by the IMU already, see Deskew), starting from x0.
+  Vector6d Estimate(const SweepFeatures& current, double t0_s, double t_s, const Vector6d& x0,
+                    OdometryReport* report) const;
 
  private:
-  std::vector<Correspondence> Match(const SweepFeatures& current, const ImuSweep& imu, double t0_s,
-                                    double t_s, const Vector6d& x, OdometryReport* report) const;
+  std::vector<Correspondence> Match(const SweepFeatures& current, double t0_s, double t_s,
+                                    const Vector6d& x, OdometryReport* report) const;
 
   OdometryConfig config_;
   KdTree edge_tree_, plane_tree_;
   std::vector<int> edge_lines_, plane_lines_;
 };
 
-// Each less-sharp and less-flat point moved to the body frame at t1_s, the end of [t0_s, t1_s]
-// whose motion is x: T(x)^-1 T(s x) D(t) p.
-ProjectedSweep ProjectToEnd(const SweepFeatures& sweep, const ImuSweep& imu, double t0_s,
-                            double t1_s, const Vector6d& x);
+// The sweep's points with the IMU's deviation from constant velocity taken out, D(t) p, ready
+// for the linear de-skew T(s x); unchanged when the IMU is off. Done once per solve, not per
+// iteration.
+// With odometry_only, just the sharp and flat sets the odometry uses (the others come back empty).
+SweepFeatures Deskew(const SweepFeatures& sweep, const ImuSweep& imu, bool odometry_only = false);
+
+// Each less-sharp and less-flat point (de-skewed by the IMU) moved to the body frame at t1_s, the
+// end of [t0_s, t1_s] whose motion is x: T(x)^-1 T(s x) p.
+ProjectedSweep ProjectToEnd(const SweepFeatures& sweep, double t0_s, double t1_s,
+                            const Vector6d& x);
 
 }  // namespace nodlab::slam

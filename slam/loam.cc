@@ -146,7 +146,8 @@ void Loam::RunOdometry(double t_s) {
   const ImuSweep imu = ImuFor(sweep_t0_s_, t_s);
   OdometryReport report;
   const Vector6d guess = Guess(t_s, imu);
-  Vector6d x = odometry_.Estimate(sweep_, imu, sweep_t0_s_, t_s, guess, &report);
+  Vector6d x = odometry_.Estimate(Deskew(sweep_, imu, /*odometry_only=*/true), sweep_t0_s_, t_s,
+                                  guess, &report);
   ++stats_.odometry_runs;
   if (report.edge_matches + report.plane_matches < 10) {
     ++stats_.odometry_unmatched;
@@ -172,11 +173,12 @@ void Loam::FinishSweep(double t1_s) {
   MappingReport report;
   const MotionPrior prior = Predict(t1_s, imu);
   const Vector6d guess = odometry_.has_reference() ? odometry : prior.mean;
-  const Vector12d ex = mapping_.Register(sweep_, imu, sweep_t0_s_, t1_s, T_world_sweep_start_,
-                                         guess, prior, &report);
+  const SweepFeatures deskewed = Deskew(sweep_, imu);
+  const Vector12d ex =
+      mapping_.Register(deskewed, sweep_t0_s_, t1_s, T_world_sweep_start_, guess, prior, &report);
   const Vector6d x = ex.tail<6>();
   const Pose3 T_end = T_world_sweep_start_ * MotionToPose(ex.head<6>()) * MotionToPose(x);
-  const ProjectedSweep projected = ProjectToEnd(sweep_, imu, sweep_t0_s_, t1_s, x);
+  const ProjectedSweep projected = ProjectToEnd(deskewed, sweep_t0_s_, t1_s, x);
   odometry_.SetReference(projected);
   mapping_.Insert(projected, T_end);
   RegisteredSweep done{t1_s, T_end, mount_.BodyFromLidar(0.0).translation(), projected.edges};

@@ -73,12 +73,13 @@ Correspondence PlaneThrough(const Vector3d& point, double s, const Vector3d& j, 
 
 double Residual(const Correspondence& c, const Vector6d& x, Row6* jacobian) {
   const Vector3d w = c.s * x.head<3>();
-  const Matrix3d R = Exp(w);
+  Matrix3d R, Jr;
+  ExpAndRightJacobian(w, &R, &Jr);
   const Vector3d moved = R * c.point + c.s * x.tail<3>();
   Eigen::RowVector3d grad;  // d(distance)/d(moved point)
   const double d = Distance(c, moved, &grad);
   if (jacobian) {
-    jacobian->head<3>() = grad * (-R * Hat(c.point) * RightJacobian(w)) * c.s;
+    jacobian->head<3>() = grad * (-R * Hat(c.point) * Jr) * c.s;
     jacobian->tail<3>() = grad * c.s;
   }
   return d;
@@ -106,7 +107,8 @@ StartTerms Start(const Vector12d& ex) { return {Exp(ex.head<3>()), RightJacobian
 double SweepResidualWith(const Correspondence& c, const Vector12d& ex, const StartTerms& st,
                          Eigen::Matrix<double, 1, 12>* jacobian) {
   const Vector3d w = c.s * ex.segment<3>(6);
-  const Matrix3d Rs = Exp(w);
+  Matrix3d Rs, Jrs;
+  ExpAndRightJacobian(w, &Rs, &Jrs);
   const Vector3d y = Rs * c.point + c.s * ex.tail<3>();  // after the motion, before the correction
   const Matrix3d& Re = st.Re;
   const Vector3d moved = Re * y + ex.segment<3>(3);
@@ -116,7 +118,7 @@ double SweepResidualWith(const Correspondence& c, const Vector12d& ex, const Sta
     jacobian->segment<3>(0) = grad * (-Re * Hat(y) * st.dRe);
     jacobian->segment<3>(3) = grad;
     const Eigen::RowVector3d grad_y = grad * Re;
-    jacobian->segment<3>(6) = grad_y * (-Rs * Hat(c.point) * RightJacobian(w)) * c.s;
+    jacobian->segment<3>(6) = grad_y * (-Rs * Hat(c.point) * Jrs) * c.s;
     jacobian->segment<3>(9) = grad_y * c.s;
   }
   return d;

@@ -29,4 +29,21 @@ inline Eigen::Matrix3d RightJacobian(const Eigen::Vector3d& w) {
          (a - std::sin(a)) / (a * a * a) * W * W;
 }
 
+// Exp(w) and Jr(w) together, sharing one sine and cosine (the residuals need both per point).
+inline void ExpAndRightJacobian(const Eigen::Vector3d& w, Eigen::Matrix3d* R, Eigen::Matrix3d* Jr) {
+  const double a2 = w.squaredNorm();
+  const Eigen::Matrix3d W = Hat(w);
+  const Eigen::Matrix3d W2 = W * W;
+  if (a2 < 1e-12) {
+    *R = Eigen::Matrix3d::Identity() + W + 0.5 * W2;
+    *Jr = Eigen::Matrix3d::Identity() - 0.5 * W + W2 / 6.0;
+    return;
+  }
+  const double a = std::sqrt(a2);
+  const double s = std::sin(a), c = std::cos(a);
+  const double k1 = (1.0 - c) / a2;
+  *R = Eigen::Matrix3d::Identity() + (s / a) * W + k1 * W2;
+  *Jr = Eigen::Matrix3d::Identity() - k1 * W + ((a - s) / (a2 * a)) * W2;
+}
+
 }  // namespace nodlab::slam
