@@ -8,28 +8,6 @@
 namespace nodlab::slam {
 namespace {
 
-struct Neighbourhood {
-  Eigen::Vector3d centroid;
-  Eigen::Vector3d eigenvalues;   // ascending
-  Eigen::Matrix3d eigenvectors;  // columns, matching
-};
-
-Neighbourhood Analyse(const KdTree& tree, const std::vector<int>& idx, int n) {
-  Neighbourhood h;
-  h.centroid.setZero();
-  for (int k = 0; k < n; ++k) h.centroid += tree.points()[idx[k]];
-  h.centroid /= n;
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (int k = 0; k < n; ++k) {
-    const Eigen::Vector3d d = tree.points()[idx[k]] - h.centroid;
-    cov += d * d.transpose();
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov / n);
-  h.eigenvalues = eig.eigenvalues();
-  h.eigenvectors = eig.eigenvectors();
-  return h;
-}
-
 // One point per voxel of the body frame, the first in time: LOAM's voxel filter on the current
 // sweep, deterministic.
 std::vector<FeaturePoint> Thin(const std::vector<FeaturePoint>& points, double voxel_m) {
@@ -59,10 +37,18 @@ std::optional<LidarMapping::Nearby> LidarMapping::NeighboursOf(const KdTree& tre
   if (tree.Nearest(p, k, &n.indices, &n.squared_m2) < k || n.squared_m2[k - 1] > max * max) {
     return std::nullopt;
   }
-  const Neighbourhood h = Analyse(tree, n.indices, k);
-  n.centroid = h.centroid;
-  n.eigenvalues = h.eigenvalues;
-  n.eigenvectors = h.eigenvectors;
+  // The covariance of the neighbours: its eigen-analysis tells a line from a plane.
+  n.centroid.setZero();
+  for (int i : n.indices) n.centroid += tree.points()[i];
+  n.centroid /= k;
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (int i : n.indices) {
+    const Eigen::Vector3d d = tree.points()[i] - n.centroid;
+    cov += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov / k);
+  n.eigenvalues = eig.eigenvalues();
+  n.eigenvectors = eig.eigenvectors();
   return n;
 }
 
