@@ -95,6 +95,8 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
             "sigma of the IMU's predicted displacement over a sweep [m]");
   c->Integer("slam.scans_per_odometry", &s->slam_scans_per_odometry, 1, 1000,
              "odometry runs every this many scans, and at each sweep's end");
+  c->Flag("slam.threaded_mapping", &k.threaded_mapping,
+          "map on a worker thread beside the odometry, as in flight (results then vary by timing)");
 }
 
 void BindSensors(ConfigSchema* c, sensors::SensorConfig* s) {

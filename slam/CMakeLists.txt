@@ -2,6 +2,7 @@
 # simulator or network code: the same library runs on recorded logs and on the UAV. Time comes
 # with the data; nothing here reads a clock.
 find_package(nanoflann REQUIRED)
+find_package(Threads REQUIRED)
 add_library(nodlab_slam
   accel_filter.cc
   feature_extractor.cc
@@ -10,6 +11,7 @@ add_library(nodlab_slam
   lidar_mapping.cc
   lidar_odometry.cc
   loam.cc
+  mapping_job.cc
   registration.cc
   scan_line.cc
   servo_track.cc
@@ -18,4 +20,4 @@ add_library(nodlab_slam
 )
 nodlab_target_options(nodlab_slam)
 target_link_libraries(nodlab_slam PUBLIC nodlab_sensor_types Eigen3::Eigen
-                      PRIVATE nanoflann::nanoflann)
+                      PRIVATE nanoflann::nanoflann Threads::Threads)

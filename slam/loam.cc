@@ -1,5 +1,6 @@
 #include "slam/loam.h"
 
+#include <chrono>
 #include <cstdio>
 
 namespace nodlab::slam {
@@ -50,6 +51,7 @@ bool Loam::Ready(const sensors::LidarScan& scan) const {
 }
 
 void Loam::Process() {
+  CollectFinishedMapping(/*wait=*/false);
   while (!pending_.empty() && Ready(pending_.front())) {
     const sensors::LidarScan scan = std::move(pending_.front());
     pending_.pop_front();
@@ -166,52 +168,109 @@ void Loam::RunOdometry(double t_s) {
 
 void Loam::FinishSweep(double t1_s) {
   if (t1_s <= sweep_t0_s_) return;
+  // Threaded mode: the previous sweep's mapping first, so that this sweep's final odometry runs
+  // against the reference and start pose the map gave, not a mixture of the map's and the
+  // odometry's. At most one sweep is being mapped.
+  CollectFinishedMapping(/*wait=*/true);
   RunOdometry(t1_s);
-  const StageScope scope(observer_, SlamStage::kMapping);
   const ImuSweep imu = ImuFor(sweep_t0_s_, t1_s);
-  const Vector6d odometry = odometry_.has_reference() ? partial_ : Guess(t1_s, imu);
-  MappingReport report;
-  const MotionPrior prior = Predict(t1_s, imu);
-  const Vector6d guess = odometry_.has_reference() ? odometry : prior.mean;
-  const SweepFeatures deskewed = Deskew(sweep_, imu);
-  const Vector12d ex =
-      mapping_.Register(deskewed, sweep_t0_s_, t1_s, T_world_sweep_start_, guess, prior, &report);
-  const Vector6d x = ex.tail<6>();
-  const Pose3 T_end = T_world_sweep_start_ * MotionToPose(ex.head<6>()) * MotionToPose(x);
-  const ProjectedSweep projected = ProjectToEnd(deskewed, sweep_t0_s_, t1_s, x);
-  odometry_.SetReference(projected);
-  mapping_.Insert(projected, T_end);
-  RegisteredSweep done{t1_s, T_end, mount_.BodyFromLidar(0.0).translation(), projected.edges};
-  done.points_body.insert(done.points_body.end(), projected.planes.begin(), projected.planes.end());
+  MappingJob job = PrepareMapping(t1_s, imu);
+  if (config_.threaded_mapping) {
+    StartProvisionally(job);
+    mapping_in_flight_ = std::async(std::launch::async, [this, job = std::move(job)]() mutable {
+      RunMappingJob(mapping_, &job);
+      return std::move(job);
+    });
+  } else {
+    {
+      const StageScope scope(observer_, SlamStage::kMapping);
+      RunMappingJob(mapping_, &job);
+    }
+    TakeMapping(job);
+    while (!poses_.empty() && poses_.back().t_s >= t1_s) poses_.pop_back();
+    poses_.push_back({t1_s, job.T_world_end});
+  }
+  StartNextSweep(t1_s);
+}
+
+MappingJob Loam::PrepareMapping(double t1_s, const ImuSweep& imu) const {
+  MappingJob job;
+  job.t0_s = sweep_t0_s_;
+  job.t1_s = t1_s;
+  job.T_world_start = T_world_sweep_start_;
+  job.prior = Predict(t1_s, imu);
+  job.guess = odometry_.has_reference() ? partial_ : job.prior.mean;
+  job.deskewed = Deskew(sweep_, imu);
+  job.imu = imu;
+  return job;
+}
+
+// The threaded mode's stand-in until the map answers: the sweep as the odometry saw it.
+void Loam::StartProvisionally(const MappingJob& job) {
+  const Pose3 T_end = job.T_world_start * MotionToPose(job.guess);
+  odometry_.SetReference(ProjectToEnd(job.deskewed, job.t0_s, job.t1_s, job.guess));
+  while (!poses_.empty() && poses_.back().t_s >= job.t1_s) poses_.pop_back();
+  poses_.push_back({job.t1_s, T_end});
+  CarryVelocity(job.guess, job.t1_s - job.t0_s, job.imu);
+  last_motion_ = job.guess;
+  last_duration_s_ = job.t1_s - job.t0_s;
+  T_world_sweep_start_ = T_end;
+}
+
+// What the map found for a sweep becomes the start of the one after it.
+void Loam::TakeMapping(const MappingJob& job) {
+  const Vector6d x = job.ex.tail<6>();
+  odometry_.SetReference(job.projected);
+  RegisteredSweep done{job.t1_s, job.T_world_end, mount_.BodyFromLidar(0.0).translation(),
+                       job.projected.edges};
+  done.points_body.insert(done.points_body.end(), job.projected.planes.begin(),
+                          job.projected.planes.end());
   sweeps_.push_back(std::move(done));
   ++stats_.sweeps;
+  const MappingReport& report = job.report;
   if (!report.registered && stats_.sweeps > 1) {
     ++stats_.mapping_unregistered;
-    Log(t1_s, Format("mapping: %.0f correspondences, odometry pose kept",
-                     report.edge_matches + report.plane_matches));
+    Log(job.t1_s, Format("mapping: %.0f correspondences, odometry pose kept",
+                         report.edge_matches + report.plane_matches));
   } else if (report.lm.degenerate_directions > 0) {
     ++stats_.mapping_degenerate;
-    Log(t1_s, Format("mapping: %.0f degenerate directions left to the odometry",
-                     report.lm.degenerate_directions));
+    Log(job.t1_s, Format("mapping: %.0f degenerate directions left to the odometry",
+                         report.lm.degenerate_directions));
   }
-  while (!poses_.empty() && poses_.back().t_s >= t1_s) poses_.pop_back();
-  poses_.push_back({t1_s, T_end});
   // The next sweep starts where this one ended, in the body frame at t1.
-  CarryVelocity(x, t1_s - sweep_t0_s_, imu);
+  CarryVelocity(x, job.t1_s - job.t0_s, job.imu);
   last_motion_ = x;
-  last_duration_s_ = t1_s - sweep_t0_s_;
-  T_world_sweep_start_ = T_end;
+  last_duration_s_ = job.t1_s - job.t0_s;
+  T_world_sweep_start_ = job.T_world_end;
+}
+
+// Threaded mode: takes up the worker's answer once it is there (or waits for it).
+void Loam::CollectFinishedMapping(bool wait) {
+  if (!mapping_in_flight_.valid()) return;
+  if (!wait && mapping_in_flight_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+    return;
+  }
+  TakeMapping(mapping_in_flight_.get());
+}
+
+void Loam::StartNextSweep(double t_s) {
   partial_.setZero();
-  partial_t_s_ = t1_s;
+  partial_t_s_ = t_s;
   sweep_.Clear();
   lines_in_sweep_ = 0;
-  servo_.DropBefore(t1_s - 1.0);
-  imu_.DropBefore(t1_s - 1.0);
+  servo_.DropBefore(t_s - 1.0);
+  imu_.DropBefore(t_s - 1.0);
 }
 
 void Loam::Finish() {
   if (sweep_open_) FinishSweep(last_line_end_s_);
+  CollectFinishedMapping(/*wait=*/true);
   sweep_open_ = false;
+}
+
+Loam::~Loam() {
+  // The worker uses this object's map: it must be done before the map goes.
+  if (mapping_in_flight_.valid()) mapping_in_flight_.wait();
 }
 
 std::vector<RegisteredSweep> Loam::TakeSweeps() {

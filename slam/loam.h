@@ -9,11 +9,15 @@
 // de-skew to the end, mapping against the map around the vehicle. Poses come out at the odometry
 // rate as the mapping pose composed with the odometry since (LOAM's transform maintenance).
 //
-// Lockstep determinism: mapping runs synchronously at each sweep's end, so results never depend
-// on thread timing.
+// Two modes. Lockstep (the default, deterministic): mapping runs synchronously at each sweep's
+// end, so results never depend on thread timing. Threaded real-time (flight): as in LOAM, mapping
+// runs on a worker thread while odometry goes on with the next sweep from the odometry's own end
+// pose; the map's correction is taken up as soon as the worker is done, at the latest at the next
+// sweep's end. Results then depend on when the worker finishes.
 #pragma once
 
 #include <deque>
+#include <future>
 #include <string>
 #include <vector>
 
@@ -23,6 +27,7 @@
 #include "slam/imu_compensator.h"
 #include "slam/lidar_mapping.h"
 #include "slam/lidar_odometry.h"
+#include "slam/mapping_job.h"
 #include "slam/scan_line.h"
 #include "slam/servo_track.h"
 #include "slam/stage_observer.h"
@@ -47,6 +52,8 @@ struct SlamConfig {
   double reversal_certainty_s = 0.05;
   // Odometry runs every this many scan lines (10 = 4 Hz at 40 scans/s), and at each sweep's end.
   int scans_per_odometry = 10;
+  // Map on a worker thread, in parallel with the odometry (flight); false maps in lockstep.
+  bool threaded_mapping = false;
   // The sweep's motion predicted from the velocity the previous sweep ended with: with the IMU
   // (its displacement and rotation over the sweep added), and without (constant velocity).
   // Sigmas of that prediction [m, rad]. The vehicle starts at rest. With the IMU, the autopilot's
@@ -91,11 +98,14 @@ struct SlamStats {
 class Loam {
  public:
   Loam(const SlamConfig& config, const sensors::LidarMount& mount, const Pose3& T_world_body_start);
+  ~Loam();
+  Loam(const Loam&) = delete;
+  Loam& operator=(const Loam&) = delete;
 
   void AddImu(const sensors::ImuSample& sample);
   void AddServo(const sensors::ServoSample& sample);
   void AddScan(const sensors::LidarScan& scan);
-  // Ends the current sweep with what it has (end of the log or flight).
+  // Ends the current sweep with what it has (end of the log or flight) and waits for its mapping.
   void Finish();
 
   std::vector<PoseEstimate> TakePoses();
@@ -105,6 +115,7 @@ class Loam {
   void set_stage_observer(StageObserver* observer) { observer_ = observer; }
   const std::vector<SlamEvent>& events() const { return events_; }
   const SlamStats& stats() const { return stats_; }
+  // The map. In the threaded mode, read it only after Finish(): the worker may be adding to it.
   const LidarMapping& mapping() const { return mapping_; }
 
  private:
@@ -113,6 +124,11 @@ class Loam {
   void AddLine(const sensors::LidarScan& scan);
   void RunOdometry(double t_s);
   void FinishSweep(double t1_s);
+  MappingJob PrepareMapping(double t1_s, const ImuSweep& imu) const;
+  void StartProvisionally(const MappingJob& job);
+  void TakeMapping(const MappingJob& job);
+  void CollectFinishedMapping(bool wait);
+  void StartNextSweep(double t_s);
   ImuSweep ImuFor(double t0_s, double t1_s) const;
   Vector6d Guess(double t_s, const ImuSweep& imu) const;
   MotionPrior Predict(double t1_s, const ImuSweep& imu) const;
@@ -142,6 +158,8 @@ class Loam {
   Eigen::Vector3d velocity_mps_ = Eigen::Vector3d::Zero();  // at the sweep's start, body frame
   double partial_t_s_ = 0.0;
   Pose3 T_world_sweep_start_;  // mapping pose of the body at the sweep's start
+
+  std::future<MappingJob> mapping_in_flight_;  // threaded mode: the worker's job
 
   StageObserver* observer_ = nullptr;
   std::vector<PoseEstimate> poses_;

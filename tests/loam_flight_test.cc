@@ -1,6 +1,10 @@
 // LOAM with the IMU compensator on flown missions, against the simulator's ground truth, from
 // sensors with every error switched on: the room-turn mission (sharp 90-180 degree turns at
 // 1 rad/s in a 7 m x 6 m room) and the default indoor loop against the paper's 1% drift.
+#include <algorithm>
+#include <utility>
+#include <vector>
+
 #include <catch2/catch.hpp>
 
 #include "cli/prepared_run.h"
@@ -16,16 +20,19 @@ struct FlownEstimate {
   std::vector<slam::PoseEstimate> poses;
   int sweeps = 0;
   size_t plane_map_points = 0;
+  std::vector<std::pair<double, Eigen::Vector3d>> truth;  // body position at every physics step
 };
 
 // Flies the mission with the sensors and LOAM attached, as `nodlab run` does.
-FlownEstimate FlyWithLoam(cli::PreparedRun& run) {
+FlownEstimate FlyWithLoam(cli::PreparedRun& run, bool threaded_mapping = false) {
   sim::Simulation& sim = *run.simulation;
   sensors::SensorRig rig(sim, run.scenario.sensors, run.scenario.seed);
   slam::Pose3 start = slam::Pose3::Identity();
   start.linear() = sim.body_pose().q_world_body.toRotationMatrix();
   start.translation() = sim.body_pose().p_world_m;
-  slam::Loam loam(scenario::ResolvedSlamConfig(run.scenario), rig.mount(), start);
+  slam::SlamConfig config = scenario::ResolvedSlamConfig(run.scenario);
+  config.threaded_mapping = threaded_mapping;
+  slam::Loam loam(config, rig.mount(), start);
   FlownEstimate e;
   while (sim.running()) {
     sim.Step();
@@ -35,12 +42,27 @@ FlownEstimate FlyWithLoam(cli::PreparedRun& run) {
     for (const auto& x : s.servo) loam.AddServo(x);
     for (const auto& x : s.scans) loam.AddScan(x);
     for (const auto& p : loam.TakePoses()) e.poses.push_back(p);
+    e.truth.emplace_back(sim.time_s(), sim.body_pose().p_world_m);
   }
   loam.Finish();
   for (const auto& p : loam.TakePoses()) e.poses.push_back(p);
   e.sweeps = loam.stats().sweeps;
   e.plane_map_points = loam.mapping().plane_map().size();
   return e;
+}
+
+// The largest position error of any pose against the 200 Hz truth recorded in the flight.
+double MaxError(const FlownEstimate& e, const std::vector<std::pair<double, Eigen::Vector3d>>& truth) {
+  double worst = 0.0;
+  size_t j = 1;
+  for (const slam::PoseEstimate& p : e.poses) {
+    while (j + 1 < truth.size() && truth[j].first < p.t_s) ++j;
+    const auto& [t0, a] = truth[j - 1];
+    const auto& [t1, b] = truth[j];
+    const Eigen::Vector3d at = a + (b - a) * std::clamp((p.t_s - t0) / (t1 - t0), 0.0, 1.0);
+    worst = std::max(worst, (p.T_world_body.translation() - at).norm());
+  }
+  return worst;
 }
 
 double EndError(const FlownEstimate& e, const sim::Simulation& sim) {
@@ -57,6 +79,8 @@ TEST_CASE("LOAM ends the room-turn mission within 0.6 m of the truth", "[slam]")
   REQUIRE(e.poses.size() > 100);
   INFO("end-point error " << EndError(e, sim) << " m after " << sim.stats().path_length_m << " m");
   CHECK(EndError(e, sim) < 0.6);
+  INFO("largest error of any pose " << MaxError(e, e.truth) << " m");
+  CHECK(MaxError(e, e.truth) < 0.8);
   // Poses go forward in time, one sweep per half-nod.
   for (size_t k = 1; k < e.poses.size(); ++k) CHECK(e.poses[k].t_s > e.poses[k - 1].t_s);
   CHECK(e.sweeps == Approx(sim.time_s()).margin(2));
@@ -71,4 +95,20 @@ TEST_CASE("LOAM closes the default indoor loop within the paper's 1% drift", "[s
   const double drift_pct = 100.0 * EndError(e, sim) / sim.stats().path_length_m;
   INFO("loop-closure drift " << drift_pct << "% over " << sim.stats().path_length_m << " m");
   CHECK(drift_pct < 1.0);
+}
+
+// The flight mode: mapping on a worker while the odometry goes on. Whenever the worker answers,
+// within a sweep or only at the next sweep's end, the estimate must stay as good as in lockstep
+// (measured: end 0.125 m, largest error 0.76 m in either case).
+TEST_CASE("LOAM with threaded mapping ends the room-turn mission as accurately", "[slam]") {
+  cli::PreparedRun run = cli::PrepareRun(test::SourcePath("scenarios/room_turn.yaml"), {});
+  const FlownEstimate e = FlyWithLoam(run, /*threaded_mapping=*/true);
+  const sim::Simulation& sim = *run.simulation;
+  REQUIRE(sim.status() == sim::FlightStatus::kLanded);
+  INFO("end-point error " << EndError(e, sim) << " m, largest " << MaxError(e, e.truth) << " m");
+  CHECK(EndError(e, sim) < 0.6);
+  CHECK(MaxError(e, e.truth) < 1.0);
+  for (size_t k = 1; k < e.poses.size(); ++k) CHECK(e.poses[k].t_s > e.poses[k - 1].t_s);
+  CHECK(e.sweeps == Approx(sim.time_s()).margin(2));
+  CHECK(e.plane_map_points > 10000u);
 }
