@@ -10,6 +10,7 @@ add_library(nodlab_slam
   kd_tree.cc
   lidar_mapping.cc
   lidar_odometry.cc
+  local_map.cc
   loam.cc
   mapping_job.cc
   registration.cc

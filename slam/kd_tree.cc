@@ -14,6 +14,8 @@ namespace {
 // Small leaves favour query time over build time, the right trade for a map queried for every
 // feature point of a sweep.
 constexpr size_t kLeafMaxSize = 10;
+// Bounded searches keep their candidates on the stack.
+constexpr size_t kMaxBoundedK = 64;
 
 // nanoflann's dataset interface over the points; the index keeps a reference to it.
 struct Cloud {
@@ -75,6 +77,23 @@ int KdTree::Nearest(const Eigen::Vector3d& q, int k, std::vector<int>* indices,
   const size_t count = result.size();
   squared_distances_m2->resize(count);
   indices->assign(found.begin(), found.begin() + count);
+  return static_cast<int>(count);
+}
+
+int KdTree::NearestWithin(const Eigen::Vector3d& q, int k, double max_squared_m2, int* indices,
+                          double* squared_distances_m2) const {
+  if (k <= 0 || impl_ == nullptr) return 0;
+  const size_t capacity = std::min(static_cast<size_t>(k), size());
+  uint32_t found[kMaxBoundedK];
+  if (capacity > kMaxBoundedK) throw std::invalid_argument("KdTree: bounded search with k > 64");
+  nanoflann::KNNResultSet<double, uint32_t> result(capacity);
+  result.init(found, squared_distances_m2);
+  // The set's worst distance is its last slot: starting it at the bound prunes every branch
+  // beyond it, and only points nearer than the bound are ever taken in.
+  squared_distances_m2[capacity - 1] = max_squared_m2;
+  impl_->index.findNeighbors(result, q.data(), nanoflann::SearchParams());
+  const size_t count = result.size();
+  for (size_t i = 0; i < count; ++i) indices[i] = static_cast<int>(found[i]);
   return static_cast<int>(count);
 }
 

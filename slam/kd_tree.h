@@ -27,6 +27,11 @@ class KdTree {
   // unspecified. Safe to call from several threads at once.
   int Nearest(const Eigen::Vector3d& q, int k, std::vector<int>* indices,
               std::vector<double>* squared_distances_m2) const;
+  // The same into caller buffers of at least k entries, and only points within
+  // sqrt(max_squared_m2) of q: a bounded search, cheaper where the answer would be rejected for
+  // its distance anyway. Returns the count found.
+  int NearestWithin(const Eigen::Vector3d& q, int k, double max_squared_m2, int* indices,
+                    double* squared_distances_m2) const;
 
   const std::vector<Eigen::Vector3d>& points() const;
   size_t size() const;

@@ -26,24 +26,28 @@ std::vector<FeaturePoint> Thin(const std::vector<FeaturePoint>& points, double v
 }  // namespace
 
 LidarMapping::LidarMapping(const MappingConfig& config)
-    : config_(config), edge_map_(config.edge_map), plane_map_(config.plane_map) {}
+    : config_(config),
+      edge_map_(config.edge_map),
+      plane_map_(config.plane_map),
+      edge_local_(config.local_map),
+      plane_local_(config.local_map) {}
 
 // The point's k nearest map neighbours, analysed, if they are all close enough.
-std::optional<LidarMapping::Nearby> LidarMapping::NeighboursOf(const KdTree& tree,
+std::optional<LidarMapping::Nearby> LidarMapping::NeighboursOf(const LocalMap& map,
                                                                const Eigen::Vector3d& p) const {
   Nearby n;
   const int k = config_.neighbours;
   const double max = config_.max_neighbour_distance_m;
-  if (tree.Nearest(p, k, &n.indices, &n.squared_m2) < k || n.squared_m2[k - 1] > max * max) {
+  if (map.Nearest(p, k, max, &n.points, &n.squared_m2) < k) {
     return std::nullopt;
   }
   // The covariance of the neighbours: its eigen-analysis tells a line from a plane.
   n.centroid.setZero();
-  for (int i : n.indices) n.centroid += tree.points()[i];
+  for (const Eigen::Vector3d& q : n.points) n.centroid += q;
   n.centroid /= k;
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (int i : n.indices) {
-    const Eigen::Vector3d d = tree.points()[i] - n.centroid;
+  for (const Eigen::Vector3d& q : n.points) {
+    const Eigen::Vector3d d = q - n.centroid;
     cov += d * d.transpose();
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov / k);
@@ -53,8 +57,8 @@ std::optional<LidarMapping::Nearby> LidarMapping::NeighboursOf(const KdTree& tre
 }
 
 // A line through the point's map neighbours, if they form one; c gets anchor and axis (world).
-bool LidarMapping::LineAt(const KdTree& tree, const Eigen::Vector3d& p, Correspondence* c) const {
-  const std::optional<Nearby> h = NeighboursOf(tree, p);
+bool LidarMapping::LineAt(const LocalMap& map, const Eigen::Vector3d& p, Correspondence* c) const {
+  const std::optional<Nearby> h = NeighboursOf(map, p);
   if (!h || h->eigenvalues[2] < config_.edge_eigen_ratio * h->eigenvalues[1]) return false;
   c->kind = Correspondence::Kind::kLine;
   c->anchor = h->centroid;
@@ -62,12 +66,12 @@ bool LidarMapping::LineAt(const KdTree& tree, const Eigen::Vector3d& p, Correspo
   return true;
 }
 
-bool LidarMapping::PlaneAt(const KdTree& tree, const Eigen::Vector3d& p, Correspondence* c) const {
-  const std::optional<Nearby> h = NeighboursOf(tree, p);
+bool LidarMapping::PlaneAt(const LocalMap& map, const Eigen::Vector3d& p, Correspondence* c) const {
+  const std::optional<Nearby> h = NeighboursOf(map, p);
   if (!h) return false;
   const Eigen::Vector3d normal = h->eigenvectors.col(0);
-  for (int i : h->indices) {
-    if (std::abs((tree.points()[i] - h->centroid).dot(normal)) > config_.plane_max_offset_m) {
+  for (const Eigen::Vector3d& q : h->points) {
+    if (std::abs((q - h->centroid).dot(normal)) > config_.plane_max_offset_m) {
       return false;
     }
   }
@@ -130,9 +134,7 @@ Vector12d LidarMapping::Register(const SweepFeatures& sweep_in, double t0_s, dou
   thin.less_sharp = Thin(sweep_in.less_sharp, config_.sweep_edge_voxel_m);
   thin.less_flat = Thin(sweep_in.less_flat, config_.sweep_plane_voxel_m);
   const SweepFeatures& sweep = thin;
-  const Eigen::Vector3d centre = T_world_start * MotionToPose(x0).translation();
-  const Local map{KdTree(edge_map_.PointsNear(centre, config_.local_radius_m)),
-                  KdTree(plane_map_.PointsNear(centre, config_.local_radius_m))};
+  const Local map{edge_local_, plane_local_};
   // One round from each start, then the better one goes on.
   MappingReport best_report;
   Vector12d best = RegisterFrom(sweep, t0_s, t1_s, T_world_start, x0, prior, map, 1, &best_report);
@@ -197,8 +199,12 @@ void LidarMapping::Insert(const ProjectedSweep& sweep, const Pose3& T_world_body
   planes.reserve(sweep.planes.size());
   for (const Eigen::Vector3d& p : sweep.edges) edges.push_back(T_world_body * p);
   for (const Eigen::Vector3d& p : sweep.planes) planes.push_back(T_world_body * p);
-  edge_map_.Add(edges);
-  plane_map_.Add(planes);
+  std::vector<Eigen::Vector3d> kept;
+  edge_map_.Add(edges, &kept);
+  edge_local_.Update(edge_map_, kept, T_world_body.translation());
+  kept.clear();
+  plane_map_.Add(planes, &kept);
+  plane_local_.Update(plane_map_, kept, T_world_body.translation());
 }
 
 }  // namespace nodlab::slam

@@ -13,8 +13,8 @@
 #include <optional>
 #include <vector>
 
-#include "slam/kd_tree.h"
 #include "slam/lidar_odometry.h"
+#include "slam/local_map.h"
 #include "slam/registration.h"
 #include "slam/voxel_map.h"
 
@@ -23,8 +23,8 @@ namespace nodlab::slam {
 struct MappingConfig {
   VoxelMapConfig edge_map{0.05, 10.0, 500.0};
   VoxelMapConfig plane_map{0.10, 10.0, 500.0};
-  // Map cubes whose centre lies within this distance of the vehicle are matched against [m].
-  double local_radius_m = 30.0;
+  // Which map cubes are matched against (within 30 m of the vehicle), kept as k-d trees.
+  LocalMapConfig local_map;
   // Match-and-solve rounds (the first from each of two starts).
   int rounds = 4;
   // Map neighbours per feature, and how far the farthest may be [m].
@@ -89,7 +89,8 @@ class LidarMapping {
 
  private:
   struct Local {
-    KdTree edges, planes;
+    const LocalMap& edges;
+    const LocalMap& planes;
   };
   std::vector<Correspondence> Match(const SweepFeatures& sweep, double t0_s, double t1_s,
                                     const Pose3& T_world_start, const Vector12d& ex,
@@ -101,18 +102,19 @@ class LidarMapping {
   Vector12d PriorMean(const MotionPrior& prior) const;
   Matrix12d PriorInformation(size_t correspondences, const MotionPrior& prior) const;
   struct Nearby {
-    std::vector<int> indices;
+    std::vector<Eigen::Vector3d> points;
     std::vector<double> squared_m2;
     Eigen::Vector3d centroid;
     Eigen::Vector3d eigenvalues;   // ascending
     Eigen::Matrix3d eigenvectors;  // columns, matching
   };
-  std::optional<Nearby> NeighboursOf(const KdTree& tree, const Eigen::Vector3d& p) const;
-  bool LineAt(const KdTree& tree, const Eigen::Vector3d& p, Correspondence* c) const;
-  bool PlaneAt(const KdTree& tree, const Eigen::Vector3d& p, Correspondence* c) const;
+  std::optional<Nearby> NeighboursOf(const LocalMap& map, const Eigen::Vector3d& p) const;
+  bool LineAt(const LocalMap& map, const Eigen::Vector3d& p, Correspondence* c) const;
+  bool PlaneAt(const LocalMap& map, const Eigen::Vector3d& p, Correspondence* c) const;
 
   MappingConfig config_;
   VoxelMap edge_map_, plane_map_;
+  LocalMap edge_local_, plane_local_;
 };
 
 }  // namespace nodlab::slam

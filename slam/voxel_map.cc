@@ -76,15 +76,20 @@ size_t VoxelMap::KeyHash::operator()(Key key) const {
 
 VoxelMap::VoxelMap(const VoxelMapConfig& config) : config_(config) { Validate(config_); }
 
-int VoxelMap::Add(const std::vector<Eigen::Vector3d>& points_world) {
-  int kept = 0;
+int VoxelMap::Add(const std::vector<Eigen::Vector3d>& points_world,
+                  std::vector<Eigen::Vector3d>* kept) {
+  int count = 0;
   for (const Eigen::Vector3d& p : points_world) {
     if (!InBound(p, config_.bound_m)) continue;
     if (!voxels_.insert(CellKey(p, config_.voxel_m)).second) continue;
-    cubes_[CellKey(p, config_.cube_m)].push_back(p.cast<float>());
-    ++kept;
+    std::vector<Eigen::Vector3f>& cube = cubes_[CellKey(p, config_.cube_m)];
+    cube.push_back(p.cast<float>());
+    // Read back from the map itself: with a local `Vector3f stored = p.cast<float>()`, GCC 12.2
+    // at -O2 handed back p unrounded from `stored.cast<double>()` (local map test, brute force).
+    if (kept) kept->push_back(cube.back().cast<double>());
+    ++count;
   }
-  return kept;
+  return count;
 }
 
 std::vector<VoxelMap::Key> VoxelMap::CubesNear(const Eigen::Vector3d& centre_world,

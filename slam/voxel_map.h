@@ -34,8 +34,9 @@ class VoxelMap {
 
   // Adds world-frame points; the first point to fall in a voxel (in argument order, then call
   // order) is kept and later ones in that voxel are dropped, as are points outside the bound and
-  // non-finite ones. Returns how many points were kept.
-  int Add(const std::vector<Eigen::Vector3d>& points_world);
+  // non-finite ones. Returns how many points were kept; `kept`, if given, gets them as stored.
+  int Add(const std::vector<Eigen::Vector3d>& points_world,
+          std::vector<Eigen::Vector3d>* kept = nullptr);
 
   // The points of every cube whose centre is within radius_m of centre_world (by cube-centre
   // distance, so points up to radius_m + cube_m * sqrt(3) / 2 away may come back, and some

@@ -15,6 +15,7 @@ add_executable(nodlab_tests
   flight_test.cc
   imu_compensator_test.cc
   imu_model_test.cc
+  local_map_test.cc
   loam_flight_test.cc
   rotor_mixer_test.cc
   run_cli_test.cc

@@ -52,7 +52,8 @@ FlownEstimate FlyWithLoam(cli::PreparedRun& run, bool threaded_mapping = false) 
 }
 
 // The largest position error of any pose against the 200 Hz truth recorded in the flight.
-double MaxError(const FlownEstimate& e, const std::vector<std::pair<double, Eigen::Vector3d>>& truth) {
+double MaxError(const FlownEstimate& e,
+                const std::vector<std::pair<double, Eigen::Vector3d>>& truth) {
   double worst = 0.0;
   size_t j = 1;
   for (const slam::PoseEstimate& p : e.poses) {
