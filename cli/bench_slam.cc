@@ -3,13 +3,13 @@
 // per stage through the core's stage hook (the core itself reads no clock).
 #include <array>
 #include <cstdio>
-#include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/bench_command.h"
 #include "cli/cpu_time.h"
+#include "cli/peak_memory.h"
 #include "cli/prepared_run.h"
 #include "sensors/lidar_mount.h"
 #include "sensors/sensor_rig.h"
@@ -17,21 +17,6 @@
 
 namespace nodlab::cli {
 namespace {
-
-// Resident-set high-water mark so far [MB], from the kernel's own account.
-double PeakRssMb() {
-  std::ifstream status("/proc/self/status");
-  std::string key;
-  while (status >> key) {
-    if (key == "VmHWM:") {
-      double kb = 0.0;
-      status >> kb;
-      return kb / 1024.0;
-    }
-    status.ignore(1 << 20, '\n');
-  }
-  return 0.0;
-}
 
 class StageClock : public slam::StageObserver {
  public:

@@ -7,9 +7,11 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/bench_command.h"
+#include "cli/metrics_command.h"
 #include "cli/prepared_run.h"
 #include "cli/run_command.h"
 #include "cli/scan_command.h"
+#include "metrics/trajectory_error.h"
 #include "scenarios/scenario.h"
 
 namespace {
@@ -19,7 +21,7 @@ using nodlab::cli::kExitInternal;
 
 void AddRun(CLI::App& app, nodlab::cli::RunOptions& run, int& result) {
   CLI::App* cmd = app.add_subcommand(
-      "run", "Fly a scenario and write scenario.yaml, ground_truth.tum and flight.json");
+      "run", "Fly a scenario and write scenario.yaml, ground_truth.tum, flight.json, metrics.json");
   cmd->add_option("scenario", run.scenario_path,
                   "scenario YAML file (default: scenarios/indoor_loop.yaml)");
   cmd->add_option("--out", run.out_dir, "output folder (default: runs/<scenario name>)");
@@ -83,6 +85,19 @@ void AddScan(CLI::App& app, nodlab::cli::ScanOptions& scan, int& result) {
   cmd->callback([&] { result = nodlab::cli::ScanWorld(scan); });
 }
 
+void AddMetrics(CLI::App& app, nodlab::cli::MetricsOptions& options, int& result) {
+  CLI::App* cmd = app.add_subcommand(
+      "metrics", "Score an estimate against a ground truth (TUM files): drift, ATE, RPE");
+  cmd->add_option("ground_truth", options.ground_truth_path, "ground-truth TUM file")->required();
+  cmd->add_option("estimate", options.estimate_path, "estimated TUM file")->required();
+  cmd->add_option("--environment", options.environment,
+                  "indoor (1% drift target, default) or outdoor (2.5%)");
+  cmd->add_flag("--json", options.json,
+                "print one JSON object, the trajectory keys of a run's metrics.json");
+  cmd->add_flag("--gate", options.gate, "exit with code 4 when the drift misses its target");
+  cmd->callback([&] { result = nodlab::cli::ScoreTrajectories(options); });
+}
+
 void AddKeys(CLI::App& app, int& result) {
   CLI::App* keys = app.add_subcommand("keys", "List every scenario key with type, range, default");
   keys->callback([&] {
@@ -103,12 +118,17 @@ int main(int argc, char** argv) {
   AddBench(app, bench, result);
   nodlab::cli::ScanOptions scan;
   AddScan(app, scan, result);
+  nodlab::cli::MetricsOptions metrics;
+  AddMetrics(app, metrics, result);
   AddKeys(app, result);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const nodlab::cli::InputError& e) {
+    std::fprintf(stderr, "nodlab: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const nodlab::metrics::TrajectoryError& e) {
     std::fprintf(stderr, "nodlab: %s\n", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {

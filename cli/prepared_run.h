@@ -13,7 +13,13 @@
 
 namespace nodlab::cli {
 
-enum ExitCode { kExitOk = 0, kExitInternal = 1, kExitBadInput = 2, kExitRunFailed = 3 };
+enum ExitCode {
+  kExitOk = 0,
+  kExitInternal = 1,
+  kExitBadInput = 2,
+  kExitRunFailed = 3,
+  kExitGateFailed = 4,  // `nodlab metrics --gate`: the drift missed its target
+};
 
 // Bad input from the user: print the message, exit with kExitBadInput.
 class InputError : public std::runtime_error {

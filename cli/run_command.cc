@@ -11,7 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/peak_memory.h"
 #include "cli/prepared_run.h"
+#include "cli/run_scoring.h"
 #include "cli/slam_session.h"
 #include "metrics/tum_trajectory.h"
 
@@ -93,6 +95,21 @@ std::string FailureLine(const sim::Simulation& sim) {
   return line;
 }
 
+void PrintScore(const metrics::RunMetrics& scored, const std::string& why_unscored) {
+  if (!scored.trajectory) {
+    std::printf("  trajectory not scored: %s\n", why_unscored.c_str());
+    return;
+  }
+  const metrics::TrajectoryMetrics& m = *scored.trajectory;
+  if (!m.loop_closure_drift_pct) {
+    std::printf("  path %.1f m too short for a drift figure\n", m.path_length_m);
+    return;
+  }
+  std::printf("  loop-closure drift %.2f%% (target %.1f%%): %s; ATE %.3f m, end error %.3f m\n",
+              *m.loop_closure_drift_pct, m.drift_target_pct, m.pass ? "PASS" : "FAIL", m.ate_rmse_m,
+              m.end_error_m);
+}
+
 }  // namespace
 
 std::vector<std::string> CollectOverrides(const RunOptions& options) {
@@ -142,6 +159,16 @@ int RunScenario(const RunOptions& options) {
   const nlohmann::json timing = {{"wall_time_s", wall_s},
                                  {"realtime_factor", wall_s > 0 ? sim.time_s() / wall_s : 0.0}};
   WriteText(out / "timing.json", timing.dump(2) + "\n");
+  FinishedRun finished;
+  finished.out_dir = out.string();
+  finished.environment = run.scenario.environment;
+  finished.slam_ran = slam != nullptr;
+  finished.landed = sim.status() == sim::FlightStatus::kLanded;
+  finished.cost = {sim.time_s(), wall_s, wall_s > 0 ? sim.time_s() / wall_s : 0.0,
+                   slam ? std::optional<double>(slam->slam_cpu_s()) : std::nullopt, PeakRssMb()};
+  std::string why_unscored;
+  const metrics::RunMetrics scored = ScoreRun(finished, &why_unscored);
+  WriteMetricsJson((out / "metrics.json").string(), scored);
 
   const sim::FlightStats& st = sim.stats();
   std::printf("%s: %s after %.1f s sim (%.0fx real time)\n", run.scenario.file.c_str(),
@@ -158,12 +185,13 @@ int RunScenario(const RunOptions& options) {
                 ss.odometry_degenerate + ss.odometry_unmatched + ss.mapping_degenerate +
                     ss.mapping_unregistered);
   }
-  std::printf("  wrote %s/{scenario.yaml,ground_truth.tum,flight.json,timing.json%s}\n",
-              out.string().c_str(),
-              !slam ? ""
-              : run.scenario.output.octomap_resolution_m > 0.0
-                  ? ",estimate.tum,slam.json,map.pcd,map.bt"
-                  : ",estimate.tum,slam.json,map.pcd");
+  PrintScore(scored, why_unscored);
+  std::printf(
+      "  wrote %s/{scenario.yaml,ground_truth.tum,flight.json,timing.json,metrics.json%s}\n",
+      out.string().c_str(),
+      !slam                                            ? ""
+      : run.scenario.output.octomap_resolution_m > 0.0 ? ",estimate.tum,slam.json,map.pcd,map.bt"
+                                                       : ",estimate.tum,slam.json,map.pcd");
   if (sim.status() != sim::FlightStatus::kLanded) {
     std::fprintf(stderr, "nodlab run: %s; kept what was recorded in %s\n", FailureLine(sim).c_str(),
                  out.string().c_str());

@@ -4,8 +4,23 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/cpu_time.h"
+
 namespace nodlab::cli {
 namespace {
+
+// Adds the calling thread's CPU time from construction to destruction to a total.
+class CpuTimer {
+ public:
+  explicit CpuTimer(double* total_s) : total_s_(total_s), start_s_(ThreadCpuSeconds()) {}
+  ~CpuTimer() { *total_s_ += ThreadCpuSeconds() - start_s_; }
+  CpuTimer(const CpuTimer&) = delete;
+  CpuTimer& operator=(const CpuTimer&) = delete;
+
+ private:
+  double* total_s_;
+  double start_s_;
+};
 
 slam::Pose3 BodyPose(const sim::Simulation& sim) {
   const sim::BodyPose pose = sim.body_pose();
@@ -19,11 +34,13 @@ slam::Pose3 BodyPose(const sim::Simulation& sim) {
 
 SlamSession::SlamSession(const scenario::Scenario& scenario, const sim::Simulation& sim,
                          const std::string& out_dir)
-    : rig_(sim, scenario.sensors, scenario.seed),
-      // The estimate starts from the take-off pose, so it shares ground_truth.tum's frame.
-      loam_(std::make_unique<slam::Loam>(scenario::ResolvedSlamConfig(scenario), rig_.mount(),
-                                         BodyPose(sim))),
-      estimate_(out_dir + "/estimate.tum") {
+    : rig_(sim, scenario.sensors, scenario.seed), estimate_(out_dir + "/estimate.tum") {
+  {
+    CpuTimer timer(&slam_cpu_s_);
+    // The estimate starts from the take-off pose, so it shares ground_truth.tum's frame.
+    loam_ = std::make_unique<slam::Loam>(scenario::ResolvedSlamConfig(scenario), rig_.mount(),
+                                         BodyPose(sim));
+  }
   if (scenario.output.octomap_resolution_m > 0.0) {
     occupancy_ = std::make_unique<OccupancyMap>(scenario.output.octomap_resolution_m,
                                                 scenario.output.octomap_max_range_m, 5);
@@ -34,11 +51,20 @@ SlamSession::SlamSession(const scenario::Scenario& scenario, const sim::Simulati
 void SlamSession::Observe(const sim::Simulation& sim) {
   rig_.Observe(sim);
   sensors::SensorStreams streams = rig_.Drain();
-  for (const sensors::ImuSample& s : streams.imu) loam_->AddImu(s);
-  for (const sensors::ServoSample& s : streams.servo) loam_->AddServo(s);
-  for (const sensors::LidarScan& s : streams.scans) loam_->AddScan(s);
-  Write(loam_->TakePoses());
-  for (const slam::RegisteredSweep& sweep : loam_->TakeSweeps()) {
+  // Most physics steps bring no sample: the clock is read only when the core has work.
+  if (streams.imu.empty() && streams.servo.empty() && streams.scans.empty()) return;
+  std::vector<slam::PoseEstimate> poses;
+  std::vector<slam::RegisteredSweep> sweeps;
+  {
+    CpuTimer timer(&slam_cpu_s_);
+    for (const sensors::ImuSample& s : streams.imu) loam_->AddImu(s);
+    for (const sensors::ServoSample& s : streams.servo) loam_->AddServo(s);
+    for (const sensors::LidarScan& s : streams.scans) loam_->AddScan(s);
+    poses = loam_->TakePoses();
+    sweeps = loam_->TakeSweeps();
+  }
+  Write(poses);
+  for (const slam::RegisteredSweep& sweep : sweeps) {
     if (occupancy_) occupancy_->Insert(sweep);
   }
 }
@@ -53,8 +79,13 @@ void SlamSession::Write(const std::vector<slam::PoseEstimate>& poses) {
 }
 
 void SlamSession::Finish(const std::string& out_dir) {
-  loam_->Finish();
-  Write(loam_->TakePoses());
+  std::vector<slam::PoseEstimate> poses;
+  {
+    CpuTimer timer(&slam_cpu_s_);
+    loam_->Finish();
+    poses = loam_->TakePoses();
+  }
+  Write(poses);
   estimate_.Close();
   std::vector<Eigen::Vector3d> map = loam_->mapping().edge_map().AllPoints();
   const std::vector<Eigen::Vector3d> planes = loam_->mapping().plane_map().AllPoints();

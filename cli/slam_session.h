@@ -27,6 +27,9 @@ class SlamSession {
   // map) and map.bt (the OctoMap, unless its resolution is 0).
   void Finish(const std::string& out_dir);
   const slam::Loam& loam() const { return *loam_; }
+  // Thread CPU time spent inside the SLAM core so far [s]: construction, every call that feeds
+  // it or takes its output, and Finish. Not the sensors, the files or the OctoMap.
+  double slam_cpu_s() const { return slam_cpu_s_; }
   const sensors::SensorRig& rig() const { return rig_; }
 
  private:
@@ -37,6 +40,7 @@ class SlamSession {
   metrics::TumWriter estimate_;
   std::unique_ptr<OccupancyMap> occupancy_;
   double written_until_s_ = -1.0;
+  double slam_cpu_s_ = 0.0;
 };
 
 }  // namespace nodlab::cli

@@ -8,7 +8,15 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "metrics/trajectory.h"
+
 namespace nodlab::metrics {
+
+// Reads a TUM file: '#' comment lines and blank lines are skipped, quaternions are normalised.
+// Throws TrajectoryError "FILE:LINE: what is wrong" for a line without exactly eight numbers, a
+// number that is not finite, a time not after the previous one or a zero quaternion; "FILE: ..."
+// for a file that cannot be opened or holds no pose.
+Trajectory ReadTum(const std::string& path);
 
 // Streams poses to a file as they come, so a run that stops early keeps what it has.
 class TumWriter {

@@ -16,6 +16,7 @@ add_executable(nodlab_tests
   imu_compensator_test.cc
   imu_model_test.cc
   loam_flight_test.cc
+  metrics_cli_test.cc
   rotor_mixer_test.cc
   run_cli_test.cc
   scan_cli_test.cc
@@ -23,7 +24,9 @@ add_executable(nodlab_tests
   sensor_rig_test.cc
   servo_motor_test.cc
   slam_frontend_test.cc
+  trajectory_metrics_test.cc
   trajectory_test.cc
+  tum_trajectory_test.cc
   utm30lx_model_test.cc
   vehicle_test.cc
   world_model_test.cc

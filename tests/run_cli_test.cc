@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
+#include "metrics/metrics_json.h"
 #include "tests/test_support.h"
 
 using namespace nodlab;
@@ -13,6 +16,50 @@ using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// Every key metrics.json must hold, as the README lists them.
+const char* const kMetricsKeys[] = {"environment",
+                                    "path_length_m",
+                                    "end_error_m",
+                                    "loop_closure_drift_pct",
+                                    "drift_target_pct",
+                                    "pass",
+                                    "ate_rmse_m",
+                                    "ate_rmse_aligned_m",
+                                    "rpe_trans_pct",
+                                    "rpe_rot_deg_per_m",
+                                    "yaw_drift_deg",
+                                    "max_speed_mps",
+                                    "max_turn_rate_radps",
+                                    "map_error_mean_m",
+                                    "map_error_p95_m",
+                                    "octomap_precision",
+                                    "octomap_recall",
+                                    "sim_time_s",
+                                    "wall_time_s",
+                                    "realtime_factor",
+                                    "slam_cpu_s",
+                                    "peak_rss_mb",
+                                    "segments",
+                                    "error_vs_distance"};
+
+nlohmann::json ReadJson(const std::string& path) {
+  return nlohmann::json::parse(test::ReadFile(path));
+}
+
+// metrics.json without the keys the library says measure the run's cost in wall time, CPU and
+// memory.
+nlohmann::json WithoutCost(nlohmann::json metrics) {
+  for (const std::string& key : metrics::RunCostVaryingKeys()) {
+    REQUIRE(metrics.contains(key));
+    metrics.erase(key);
+  }
+  return metrics;
+}
+
+}  // namespace
 
 TEST_CASE("the same scenario and seed give byte-identical files, and scenario.yaml repeats it") {
   test::TempDir dir;
@@ -35,13 +82,37 @@ TEST_CASE("the same scenario and seed give byte-identical files, and scenario.ya
         test::ReadFile(dir.File("c/ground_truth.tum")));
   CHECK_THAT(test::ReadFile(dir.File("a/flight.json")), Contains("\"status\": \"landed\""));
   CHECK_THAT(test::ReadFile(dir.File("a/timing.json")), Contains("\"realtime_factor\""));
+  // metrics.json: the same but for its cost keys.
+  const nlohmann::json metrics = ReadJson(dir.File("a/metrics.json"));
+  CHECK(WithoutCost(metrics) == WithoutCost(ReadJson(dir.File("b/metrics.json"))));
+  CHECK(metrics["slam_cpu_s"].get<double>() > 0.1);
+  CHECK(metrics["slam_cpu_s"].get<double>() < 2 * metrics["wall_time_s"].get<double>());
+  CHECK(metrics["peak_rss_mb"].get<double>() > 10);
+  CHECK(metrics["sim_time_s"] == ReadJson(dir.File("a/flight.json"))["sim_time_s"]);
   // The maps: PCL's PCD of the feature map and OctoMap's binary tree.
   CHECK_THAT(test::ReadFile(dir.File("a/map.pcd")), Contains("FIELDS x y z"));
   CHECK_THAT(test::ReadFile(dir.File("a/map.bt")), StartsWith("# Octomap OcTree binary file"));
   CHECK(test::ReadFile(dir.File("a/map.pcd")) == test::ReadFile(dir.File("b/map.pcd")));
 }
 
-TEST_CASE("ground_truth.tum holds the body pose at 200 Hz in TUM format") {
+TEST_CASE("without SLAM metrics.json keeps the keys, the trajectory figures null") {
+  test::TempDir dir;
+  REQUIRE(test::RunNodlab({"run", test::SourcePath("scenarios/room_turn.yaml"), "--out", dir.path(),
+                           "--set", "slam.enabled=false"})
+              .exit_code == 0);
+  const nlohmann::json metrics = ReadJson(dir.File("metrics.json"));
+  for (const char* key : {"path_length_m", "loop_closure_drift_pct", "pass", "ate_rmse_m",
+                          "segments", "error_vs_distance", "slam_cpu_s", "map_error_mean_m"}) {
+    INFO(key);
+    CHECK(metrics.at(key).is_null());
+  }
+  CHECK(metrics["environment"] == "indoor");
+  CHECK(metrics["max_speed_mps"].get<double>() > 0.9);
+  CHECK(metrics["sim_time_s"].get<double>() > 40);
+  CHECK_FALSE(fs::exists(dir.File("metrics.json.partial")));
+}
+
+TEST_CASE("ground_truth.tum holds the pose at 200 Hz; metrics.json agrees with nodlab metrics") {
   test::TempDir dir;
   REQUIRE(
       test::RunNodlab({"run", test::SourcePath("scenarios/room_turn.yaml"), "--out", dir.path()})
@@ -60,6 +131,32 @@ TEST_CASE("ground_truth.tum holds the body pose at 200 Hz in TUM format") {
     ++rows;
   }
   CHECK(rows > 40.0 / 0.005);
+  // One flight for two checks (a run costs seconds): its metrics.json agrees exactly with
+  // `nodlab metrics` on the TUM files it wrote.
+  const nlohmann::json run = ReadJson(dir.File("metrics.json"));
+  const test::CliResult scored = test::RunNodlab(
+      {"metrics", dir.File("ground_truth.tum"), dir.File("estimate.tum"), "--json"});
+  REQUIRE(scored.exit_code == 0);
+  const nlohmann::json trajectory = nlohmann::json::parse(scored.out);
+  for (const auto& item : trajectory.items()) {
+    INFO(item.key());
+    CHECK(run[item.key()] == item.value());
+  }
+  for (const char* key : kMetricsKeys) {
+    INFO(key);
+    CHECK(run.contains(key));
+  }
+  // The room is 17 m of path: the segment lengths shrink to 17 / 100 of 10 ... 50 m.
+  const nlohmann::json flight = ReadJson(dir.File("flight.json"));
+  CHECK(run["path_length_m"].get<double>() ==
+        Approx(flight["path_length_m"].get<double>()).epsilon(0.01));
+  CHECK(run["segments"].back()["length_m"].get<double>() ==
+        Approx(run["path_length_m"].get<double>() / 2));
+  // The same figures as the simulator counts, from 200 Hz samples instead of every step.
+  CHECK(run["max_speed_mps"].get<double>() ==
+        Approx(flight["max_speed_mps"].get<double>()).epsilon(0.01));
+  CHECK(run["max_turn_rate_radps"].get<double>() ==
+        Approx(flight["max_turn_rate_radps"].get<double>()).epsilon(0.01));
 }
 
 TEST_CASE("bad input gets one line naming file, key and line, exit code 2, nothing written") {
@@ -123,12 +220,17 @@ TEST_CASE("a crash stops the run with the time and the geom hit, keeping what wa
   CHECK_THAT(r.err, Contains("hit 'pole'"));
   CHECK(test::ReadFile(dir.File("out/ground_truth.tum")).size() > 1000);
   CHECK_THAT(test::ReadFile(dir.File("out/flight.json")), Contains("\"world_geom\": \"pole\""));
+  // A crashed flight has no drift to score, but metrics.json is there with what is known.
+  const nlohmann::json metrics = ReadJson(dir.File("out/metrics.json"));
+  CHECK(metrics["loop_closure_drift_pct"].is_null());
+  CHECK(metrics["max_speed_mps"].get<double>() > 0.5);
+  CHECK(metrics["slam_cpu_s"].get<double>() > 0);
 }
 
 TEST_CASE("help lists the subcommands and the options of run") {
   const test::CliResult top = test::RunNodlab({"--help"});
   CHECK(top.exit_code == 0);
-  for (const char* word : {"run", "bench", "keys"}) CHECK_THAT(top.out, Contains(word));
+  for (const char* word : {"run", "bench", "metrics", "keys"}) CHECK_THAT(top.out, Contains(word));
   const test::CliResult run = test::RunNodlab({"run", "--help"});
   for (const char* word : {"--out", "--seed", "--speed", "--turn-rate", "--set"}) {
     CHECK_THAT(run.out, Contains(word));

@@ -1,0 +1,58 @@
+#include "cli/run_scoring.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "metrics/metrics_json.h"
+#include "metrics/trajectory_error.h"
+#include "metrics/tum_trajectory.h"
+
+namespace nodlab::cli {
+
+metrics::RunMetrics ScoreRun(const FinishedRun& run, std::string* why_unscored) {
+  metrics::MetricsConfig config;
+  config.environment = run.environment;
+  metrics::RunMetrics scored;
+  scored.environment = run.environment;
+  scored.drift_target_pct = metrics::DriftTargetPct(config);
+  scored.cost = run.cost;
+  std::string why;
+  try {
+    const metrics::Trajectory ground_truth = metrics::ReadTum(run.out_dir + "/ground_truth.tum");
+    scored.flight = metrics::MeasureFlight(ground_truth);
+    if (!run.slam_ran) {
+      why = "SLAM was off";
+    } else if (!run.landed) {
+      why = "the flight did not land";
+    } else {
+      const metrics::Trajectory estimate = metrics::ReadTum(run.out_dir + "/estimate.tum");
+      scored.trajectory = metrics::ComputeTrajectoryMetrics(ground_truth, estimate, config);
+    }
+  } catch (const metrics::TrajectoryError& e) {
+    why = e.what();
+  }
+  // Map accuracy (map.pcd and map.bt against the world) is filled in here; null until then.
+  scored.map = metrics::MapScores{};
+  if (why_unscored) *why_unscored = why;
+  return scored;
+}
+
+void WriteMetricsJson(const std::string& path, const metrics::RunMetrics& metrics) {
+  const std::string temporary = path + ".partial";
+  {
+    std::ofstream out(temporary);
+    out << metrics::RunMetricsJson(metrics).dump(2) << "\n";
+    out.close();
+    if (!out) throw std::runtime_error(temporary + ": write failed");
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error)
+    throw std::runtime_error(path + ": cannot rename " + temporary + ": " + error.message());
+}
+
+}  // namespace nodlab::cli
