@@ -1,7 +1,7 @@
 // The SLAM core attached to a run: the sensor rig's streams go into LOAM as they are measured,
 // the estimate is streamed to estimate.tum, and slam.json records what the core counted and
-// logged. In lockstep, mapping runs synchronously, so every file but timing.json is the same
-// from run to run.
+// logged. In lockstep, mapping runs synchronously, so every file but timing.json (and the cost
+// keys of metrics.json, which include this session's CPU time) is the same from run to run.
 #pragma once
 
 #include <memory>
