@@ -1,8 +1,8 @@
 # The `nodlab` program: thin wrappers that translate between the command line and the libraries.
 add_library(nodlab_cli_lib prepared_run.cc run_command.cc bench_command.cc bench_rays.cc bench_slam.cc
-            scan_command.cc slam_session.cc map_files.cc)
+            scan_command.cc slam_session.cc map_files.cc report_command.cc)
 nodlab_target_options(nodlab_cli_lib)
-target_link_libraries(nodlab_cli_lib PUBLIC nodlab_scenario nodlab_sensors nodlab_slam nodlab_sim nodlab_metrics
+target_link_libraries(nodlab_cli_lib PUBLIC nodlab_scenario nodlab_sensors nodlab_slam nodlab_sim nodlab_metrics nodlab_report
                       PRIVATE nlohmann_json::nlohmann_json octomap ${PCL_LIBRARIES})
 target_include_directories(nodlab_cli_lib PRIVATE ${PCL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 

@@ -8,6 +8,7 @@
 
 #include "cli/bench_command.h"
 #include "cli/prepared_run.h"
+#include "cli/report_command.h"
 #include "cli/run_command.h"
 #include "cli/scan_command.h"
 #include "scenarios/scenario.h"
@@ -83,6 +84,14 @@ void AddScan(CLI::App& app, nodlab::cli::ScanOptions& scan, int& result) {
   cmd->callback([&] { result = nodlab::cli::ScanWorld(scan); });
 }
 
+void AddReport(CLI::App& app, nodlab::cli::ReportOptions& report, int& result) {
+  CLI::App* cmd = app.add_subcommand(
+      "report", "Write a finished run's drift report (report.html) from the files in its folder");
+  cmd->add_option("dir", report.run_dir, "the run's output folder")->required();
+  cmd->add_option("--out", report.out_file, "report file (default: DIR/report.html)");
+  cmd->callback([&] { result = nodlab::cli::ReportRun(report); });
+}
+
 void AddKeys(CLI::App& app, int& result) {
   CLI::App* keys = app.add_subcommand("keys", "List every scenario key with type, range, default");
   keys->callback([&] {
@@ -103,6 +112,8 @@ int main(int argc, char** argv) {
   AddBench(app, bench, result);
   nodlab::cli::ScanOptions scan;
   AddScan(app, scan, result);
+  nodlab::cli::ReportOptions report;
+  AddReport(app, report, result);
   AddKeys(app, result);
   try {
     app.parse(argc, argv);

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/prepared_run.h"
+#include "cli/report_command.h"
 #include "cli/slam_session.h"
 #include "metrics/tum_trajectory.h"
 
@@ -164,6 +165,7 @@ int RunScenario(const RunOptions& options) {
               : run.scenario.output.octomap_resolution_m > 0.0
                   ? ",estimate.tum,slam.json,map.pcd,map.bt"
                   : ",estimate.tum,slam.json,map.pcd");
+  WriteRunReport(out.string(), (out / "report.html").string());
   if (sim.status() != sim::FlightStatus::kLanded) {
     std::fprintf(stderr, "nodlab run: %s; kept what was recorded in %s\n", FailureLine(sim).c_str(),
                  out.string().c_str());

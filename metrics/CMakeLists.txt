@@ -2,3 +2,5 @@
 add_library(nodlab_metrics tum_trajectory.cc)
 nodlab_target_options(nodlab_metrics)
 target_link_libraries(nodlab_metrics PUBLIC Eigen3::Eigen)
+
+add_subdirectory(report)

@@ -9,6 +9,7 @@ packages=(
   libglfw3-dev libosmesa6-dev libstb-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libtinyxml2-dev
   catch2
+  gnuplot-nox chromium
 )
 
 missing=()

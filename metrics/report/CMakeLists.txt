@@ -1,0 +1,25 @@
+# The drift report: reads a finished run's files, plots with gnuplot (a subprocess, svg terminal),
+# renders the vehicle at take-off off-screen (MuJoCo + OSMesa) and writes one self-contained HTML.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET GLOBAL osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
+
+add_library(nodlab_report
+  atomic_file.cc
+  base64.cc
+  drift_report.cc
+  error_figures.cc
+  gnuplot_figure.cc
+  map_figures.cc
+  map_thinning.cc
+  plot_support.cc
+  report_html.cc
+  run_folder.cc
+  scene_render.cc
+  summary_table.cc)
+nodlab_target_options(nodlab_report)
+target_link_libraries(nodlab_report
+  PUBLIC Eigen3::Eigen mujoco::mujoco
+  PRIVATE nodlab_scenario nodlab_sim nlohmann_json::nlohmann_json ${PCL_LIBRARIES}
+          PkgConfig::OSMESA PkgConfig::STB)
+target_include_directories(nodlab_report PRIVATE ${PCL_INCLUDE_DIRS})

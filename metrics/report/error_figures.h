@@ -1,0 +1,17 @@
+// The figures of the estimate's error, from metrics.json: position error against distance
+// travelled, and the relative error per segment length (translation % and rotation deg/m).
+#pragma once
+
+#include "metrics/report/plot_support.h"
+#include "metrics/report/run_folder.h"
+
+namespace nodlab::metrics::report {
+
+// With the drift target as a line through the origin (target % of the distance) when known.
+FigureResult ErrorVsDistanceFigure(const RunMetrics& metrics);
+
+// Two panels over segment length: translational error [%] (with the drift target) and rotational
+// error [deg/m], each point labelled with the number of segments it averages.
+FigureResult SegmentErrorFigure(const RunMetrics& metrics);
+
+}  // namespace nodlab::metrics::report
