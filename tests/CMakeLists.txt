@@ -13,13 +13,18 @@ add_executable(nodlab_tests
   config_schema_test.cc
   contact_culler_test.cc
   flight_test.cc
+  gnuplot_figure_test.cc
   imu_compensator_test.cc
   imu_model_test.cc
   loam_flight_test.cc
+  map_thinning_test.cc
+  report_cli_test.cc
+  report_html_test.cc
   rotor_mixer_test.cc
   run_cli_test.cc
   scan_cli_test.cc
   scan_timing_test.cc
+  scene_render_test.cc
   sensor_rig_test.cc
   servo_motor_test.cc
   slam_frontend_test.cc
@@ -33,6 +38,7 @@ target_compile_definitions(nodlab_tests PRIVATE
   NODLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   NODLAB_BINARY="$<TARGET_FILE:nodlab>")
 target_link_libraries(nodlab_tests PRIVATE nodlab_cli_lib nodlab_scenario nodlab_sensors nodlab_slam nodlab_sim
-                      nodlab_metrics Catch2::Catch2WithMain)
+                      nodlab_metrics nodlab_report PkgConfig::STB
+                      Catch2::Catch2WithMain)
 add_dependencies(nodlab_tests nodlab)
 catch_discover_tests(nodlab_tests)

@@ -8,11 +8,11 @@
 using namespace nodlab::metrics::report;
 
 TEST_CASE("each grid cell holds the highest point in it, within the height band") {
-  const std::vector<Eigen::Vector3f> points = {
-      {0.05f, 0.05f, 1.0f}, {0.07f, 0.02f, 2.0f},  // cell (0, 0): highest 2
-      {0.25f, 0.05f, 0.5f},                        // cell (2, 0)
-      {0.15f, 0.15f, 5.0f},                        // above the band: dropped
-      {0.05f, 0.35f, -1.0f}};                      // below the band: dropped
+  const std::vector<Eigen::Vector3f> points = {{0.05f, 0.05f, 1.0f},
+                                               {0.07f, 0.02f, 2.0f},    // cell (0, 0): highest 2
+                                               {0.25f, 0.05f, 0.5f},    // cell (2, 0)
+                                               {0.15f, 0.15f, 5.0f},    // above the band: dropped
+                                               {0.05f, 0.35f, -1.0f}};  // below the band: dropped
   const HeightGrid grid = MaxHeightGrid(points, Axis::kX, Axis::kY, HeightBand{0.0, 3.0}, 0.1, 100);
   REQUIRE(grid.nu == 3);
   REQUIRE(grid.nv == 1);

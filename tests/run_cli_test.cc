@@ -39,6 +39,7 @@ TEST_CASE("the same scenario and seed give byte-identical files, and scenario.ya
   CHECK_THAT(test::ReadFile(dir.File("a/map.pcd")), Contains("FIELDS x y z"));
   CHECK_THAT(test::ReadFile(dir.File("a/map.bt")), StartsWith("# Octomap OcTree binary file"));
   CHECK(test::ReadFile(dir.File("a/map.pcd")) == test::ReadFile(dir.File("b/map.pcd")));
+  CHECK_THAT(test::ReadFile(dir.File("a/report.html")), Contains("<svg"));  // the drift report
 }
 
 TEST_CASE("ground_truth.tum holds the body pose at 200 Hz in TUM format") {

@@ -16,15 +16,15 @@ struct FreeCameraView {
   Eigen::Vector3d lookat_m = Eigen::Vector3d::Zero();
   double distance_m = 3.0;
   double azimuth_deg = 0.0;
-  double elevation_deg = -25.0;
+  double elevation_deg = -18.0;
 };
 
 // A view of a body from behind (looking along its heading yaw_rad) and above, pulled in so that
 // no static geometry (a wall, the ceiling) stands between the camera and the body. data must be
 // forward-computed; the body's own moving geoms are ignored.
 FreeCameraView ChaseView(const mjModel* model, const mjData* data, const Eigen::Vector3d& p_world_m,
-                         double yaw_rad, double preferred_distance_m = 3.5,
-                         double elevation_deg = -25.0);
+                         double yaw_rad, double preferred_distance_m = 2.5,
+                         double elevation_deg = -18.0);
 
 // The scene in the state of data, seen from the view, as PNG bytes of width × height pixels.
 // Neither argument is changed (both are copied). Throws std::runtime_error when no OSMesa context
