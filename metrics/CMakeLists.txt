@@ -13,3 +13,5 @@ add_library(nodlab_metrics
 nodlab_target_options(nodlab_metrics)
 # nlohmann-json public: metrics_json.h names nlohmann::json (through the light json_fwd.hpp).
 target_link_libraries(nodlab_metrics PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+
+add_subdirectory(report)
