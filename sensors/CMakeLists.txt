@@ -6,15 +6,18 @@ target_link_libraries(nodlab_sensor_types INTERFACE Eigen3::Eigen)
 
 # The simulated sensors: Embree ray casting of the UTM-30LX, the servo encoder and the IMU.
 add_library(nodlab_sensors
+  geom_closest.cc
   geom_intersect.cc
   imu_model.cc
   lidar_mount.cc
   motion_history.cc
   ray_scene.cc
   reversal_vibration.cc
+  scene_geometry.cc
   sensed_world.cc
   sensor_rig.cc
   servo_encoder.cc
+  surface_distance.cc
   utm30lx_model.cc
 )
 nodlab_target_options(nodlab_sensors)

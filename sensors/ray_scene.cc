@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "sensors/geom_intersect.h"
+#include "sensors/scene_geometry.h"
 #include "sim/sim_error.h"
 
 namespace nodlab::sensors {
@@ -19,42 +20,11 @@ using Eigen::Vector3d;
 
 namespace {
 
-// Unbounded planes are cut at this half-size, beyond the sensor's 60 m reach from anywhere a
-// vehicle can fly in a world of a few hundred metres.
-constexpr double kPlaneFarM = 1e4;
-constexpr int kSensedGroups = 3;  // groups 0..2
-
-// One analytic geom, with its pose in the scene frame.
-struct AnalyticGeom {
-  Shape shape;
-  Vector3d size;
-  Matrix3d R;  // scene from geom
-  Vector3d p;
-  int geom_id;
-};
-
 std::optional<LocalHit> CastAnalytic(const AnalyticGeom& g, const Vector3d& o, const Vector3d& d) {
   std::optional<LocalHit> hit =
       IntersectShape(g.shape, g.size, g.R.transpose() * (o - g.p), g.R.transpose() * d);
   if (hit) hit->normal = g.R * hit->normal;
   return hit;
-}
-
-std::optional<Shape> AnalyticShape(int type) {
-  switch (type) {
-    case mjGEOM_PLANE:
-      return Shape::kPlane;
-    case mjGEOM_SPHERE:
-      return Shape::kSphere;
-    case mjGEOM_CAPSULE:
-      return Shape::kCapsule;
-    case mjGEOM_CYLINDER:
-      return Shape::kCylinder;
-    case mjGEOM_ELLIPSOID:
-      return Shape::kEllipsoid;
-    default:
-      return std::nullopt;
-  }
 }
 
 void BoundsCallback(const RTCBoundsFunctionArguments* args) {
@@ -96,121 +66,73 @@ void IntersectCallback(const RTCIntersectFunctionNArguments* args) {
   }
 }
 
-void BoxTriangles(const Vector3d& half, const Matrix3d& R, const Vector3d& p, int geom_id,
-                  std::vector<Vector3d>* verts, std::vector<Eigen::Vector3i>* faces,
-                  std::vector<int>* face_geom) {
-  const int base = static_cast<int>(verts->size());
-  for (int i = 0; i < 8; ++i) {
-    const Vector3d corner((i & 1 ? 1 : -1) * half.x(), (i & 2 ? 1 : -1) * half.y(),
-                          (i & 4 ? 1 : -1) * half.z());
-    verts->push_back(R * corner + p);
-  }
-  // Two triangles per face; corner index bits are x, y, z.
-  static const int kQuads[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1},
-                                   {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
-  for (const auto& q : kQuads) {
-    faces->emplace_back(base + q[0], base + q[1], base + q[2]);
-    faces->emplace_back(base + q[0], base + q[2], base + q[3]);
-    face_geom->insert(face_geom->end(), 2, geom_id);
-  }
-}
-
-void MeshTriangles(const mjModel* m, int geom, const Matrix3d& R, const Vector3d& p,
-                   std::vector<Vector3d>* verts, std::vector<Eigen::Vector3i>* faces,
-                   std::vector<int>* face_geom) {
-  const int mesh = m->geom_dataid[geom];
-  const int base = static_cast<int>(verts->size());
-  for (int v = 0; v < m->mesh_vertnum[mesh]; ++v) {
-    const float* mv = m->mesh_vert + 3 * (m->mesh_vertadr[mesh] + v);
-    verts->push_back(R * Vector3d(mv[0], mv[1], mv[2]) + p);
-  }
-  for (int f = 0; f < m->mesh_facenum[mesh]; ++f) {
-    const int* mf = m->mesh_face + 3 * (m->mesh_faceadr[mesh] + f);
-    faces->emplace_back(base + mf[0], base + mf[1], base + mf[2]);
-    face_geom->push_back(geom);
-  }
-}
-
 }  // namespace
 
 struct RayScene::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
-  std::vector<Vector3d> verts;
-  std::vector<Eigen::Vector3i> faces;
-  std::vector<int> face_geom;
+  SceneGeometry geometry;             // its analytic geoms are Embree's user data: never resized
   std::vector<Vector3d> face_normal;  // unit, from the double vertices
   unsigned triangle_geom_id = RTC_INVALID_GEOMETRY_ID;
-  // Indexed by Embree geometry id; null for the triangle geometry. Stable addresses for Embree.
-  std::vector<std::unique_ptr<AnalyticGeom>> analytic;
-  int geom_count = 0;
+  // Indexed by Embree geometry id; null for the triangle geometry.
+  std::vector<const AnalyticGeom*> analytic;
 
-  Impl() {
+  explicit Impl(SceneGeometry g) : geometry(std::move(g)) {
     device = rtcNewDevice("threads=1");
     if (!device) throw sim::SimError("Embree: cannot create a device");
     scene = rtcNewScene(device);
     rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+    for (const AnalyticGeom& a : geometry.analytic) AttachAnalytic(&a);
+    AttachTriangles();
+    rtcCommitScene(scene);
   }
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
     if (device) rtcReleaseDevice(device);
   }
 
-  void AddGeom(const mjModel* m, int geom, const Matrix3d& R, const Vector3d& p);
-  void Commit();
+  void AttachAnalytic(const AnalyticGeom* g);
+  void AttachTriangles();
   RayHit Refine(unsigned geom_id, unsigned prim_id, float tfar, const Vector3d& Ng,
                 const Vector3d& o, const Vector3d& d) const;
 };
 
-void RayScene::Impl::AddGeom(const mjModel* m, int geom, const Matrix3d& R, const Vector3d& p) {
-  const int type = m->geom_type[geom];
-  const Vector3d size(m->geom_size[3 * geom], m->geom_size[3 * geom + 1],
-                      m->geom_size[3 * geom + 2]);
-  ++geom_count;
-  if (type == mjGEOM_BOX) return BoxTriangles(size, R, p, geom, &verts, &faces, &face_geom);
-  if (type == mjGEOM_MESH) return MeshTriangles(m, geom, R, p, &verts, &faces, &face_geom);
-  const std::optional<Shape> shape = AnalyticShape(type);
-  if (!shape) {
-    const char* name = mj_id2name(m, mjOBJ_GEOM, geom);
-    throw sim::SimError("geom '" + std::string(name ? name : std::to_string(geom)) +
-                        "': the LiDAR cannot see this geom type (height fields are unsupported)");
-  }
-  auto g = std::make_unique<AnalyticGeom>(AnalyticGeom{*shape, size, R, p, geom});
+void RayScene::Impl::AttachAnalytic(const AnalyticGeom* g) {
   RTCGeometry eg = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
   rtcSetGeometryUserPrimitiveCount(eg, 1);
-  rtcSetGeometryUserData(eg, g.get());
+  rtcSetGeometryUserData(eg, const_cast<AnalyticGeom*>(g));
   rtcSetGeometryBoundsFunction(eg, BoundsCallback, nullptr);
   rtcSetGeometryIntersectFunction(eg, IntersectCallback);
   rtcCommitGeometry(eg);
   const unsigned id = rtcAttachGeometry(scene, eg);
   rtcReleaseGeometry(eg);
-  if (analytic.size() <= id) analytic.resize(id + 1);
-  analytic[id] = std::move(g);
+  if (analytic.size() <= id) analytic.resize(id + 1, nullptr);
+  analytic[id] = g;
 }
 
-void RayScene::Impl::Commit() {
+void RayScene::Impl::AttachTriangles() {
+  const std::vector<Vector3d>& verts = geometry.verts;
+  const std::vector<Eigen::Vector3i>& faces = geometry.faces;
   for (const Eigen::Vector3i& f : faces) {
     face_normal.push_back(
         (verts[f[1]] - verts[f[0]]).cross(verts[f[2]] - verts[f[0]]).normalized());
   }
-  if (!faces.empty()) {
-    RTCGeometry eg = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(
-        eg, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), verts.size()));
-    for (size_t i = 0; i < verts.size(); ++i) {
-      for (int k = 0; k < 3; ++k) vb[3 * i + k] = static_cast<float>(verts[i][k]);
-    }
-    auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-        eg, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), faces.size()));
-    for (size_t i = 0; i < faces.size(); ++i) {
-      for (int k = 0; k < 3; ++k) ib[3 * i + k] = static_cast<unsigned>(faces[i][k]);
-    }
-    rtcCommitGeometry(eg);
-    triangle_geom_id = rtcAttachGeometry(scene, eg);
-    rtcReleaseGeometry(eg);
+  if (faces.empty()) return;
+  RTCGeometry eg = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(
+      eg, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), verts.size()));
+  for (size_t i = 0; i < verts.size(); ++i) {
+    for (int k = 0; k < 3; ++k) vb[3 * i + k] = static_cast<float>(verts[i][k]);
   }
-  rtcCommitScene(scene);
+  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      eg, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), faces.size()));
+  for (size_t i = 0; i < faces.size(); ++i) {
+    for (int k = 0; k < 3; ++k) ib[3 * i + k] = static_cast<unsigned>(faces[i][k]);
+  }
+  rtcCommitGeometry(eg);
+  triangle_geom_id = rtcAttachGeometry(scene, eg);
+  rtcReleaseGeometry(eg);
 }
 
 // Embree decided which primitive is first (in float); the distance and normal are recomputed in
@@ -219,7 +141,8 @@ RayHit RayScene::Impl::Refine(unsigned geom_id, unsigned prim_id, float tfar, co
                               const Vector3d& o, const Vector3d& d) const {
   if (geom_id == triangle_geom_id) {
     const Vector3d& n = face_normal[prim_id];
-    return RayHit{(verts[faces[prim_id][0]] - o).dot(n) / d.dot(n), face_geom[prim_id], n};
+    const Vector3d& a = geometry.verts[geometry.faces[prim_id][0]];
+    return RayHit{(a - o).dot(n) / d.dot(n), geometry.face_geom[prim_id], n};
   }
   const AnalyticGeom& g = *analytic[geom_id];
   if (const std::optional<LocalHit> hit = CastAnalytic(g, o, d)) {
@@ -234,43 +157,12 @@ RayScene::RayScene(RayScene&&) noexcept = default;
 RayScene& RayScene::operator=(RayScene&&) noexcept = default;
 RayScene::~RayScene() = default;
 
-namespace {
-
-// Adds each sensed geom welded to `weld_body`, in the frame of that body.
-std::unique_ptr<RayScene::Impl> BuildScene(const mjModel* m, int weld_body) {
-  auto impl = std::make_unique<RayScene::Impl>();
-  mjData* d = mj_makeData(m);
-  mj_kinematics(m, d);
-  const Matrix3d R_world_body =
-      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * weld_body);
-  const Vector3d p_world_body(d->xpos[3 * weld_body], d->xpos[3 * weld_body + 1],
-                              d->xpos[3 * weld_body + 2]);
-  try {
-    for (int g = 0; g < m->ngeom; ++g) {
-      if (m->body_weldid[m->geom_bodyid[g]] != weld_body) continue;
-      if (m->geom_group[g] < 0 || m->geom_group[g] >= kSensedGroups) continue;
-      const Matrix3d R_world_geom =
-          Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->geom_xmat + 9 * g);
-      const Vector3d p_world_geom(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1],
-                                  d->geom_xpos[3 * g + 2]);
-      impl->AddGeom(m, g, R_world_body.transpose() * R_world_geom,
-                    R_world_body.transpose() * (p_world_geom - p_world_body));
-    }
-  } catch (...) {
-    mj_deleteData(d);
-    throw;
-  }
-  mj_deleteData(d);
-  impl->Commit();
-  return impl;
+RayScene RayScene::StaticWorld(const mjModel* m) {
+  return RayScene(std::make_unique<Impl>(CollectSceneGeometry(m, 0)));
 }
 
-}  // namespace
-
-RayScene RayScene::StaticWorld(const mjModel* m) { return RayScene(BuildScene(m, 0)); }
-
 RayScene RayScene::RigidBody(const mjModel* m, int body_id) {
-  return RayScene(BuildScene(m, m->body_weldid[body_id]));
+  return RayScene(std::make_unique<Impl>(CollectSceneGeometry(m, m->body_weldid[body_id])));
 }
 
 namespace {
@@ -341,6 +233,6 @@ void RayScene::CastBatch(const Vector3d* origins, const Vector3d* dirs, const do
   }
 }
 
-int RayScene::geom_count() const { return impl_->geom_count; }
+int RayScene::geom_count() const { return impl_->geometry.geom_count; }
 
 }  // namespace nodlab::sensors
