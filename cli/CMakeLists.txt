@@ -1,6 +1,7 @@
 # The `nodlab` program: thin wrappers that translate between the command line and the libraries.
 add_library(nodlab_cli_lib prepared_run.cc run_command.cc bench_command.cc bench_rays.cc bench_slam.cc
-            scan_command.cc slam_session.cc map_files.cc)
+            scan_command.cc slam_session.cc map_files.cc map_accuracy.cc sensor_export.cc
+            sweep_splitter.cc)
 nodlab_target_options(nodlab_cli_lib)
 target_link_libraries(nodlab_cli_lib PUBLIC nodlab_scenario nodlab_sensors nodlab_slam nodlab_sim nodlab_metrics
                       PRIVATE nlohmann_json::nlohmann_json octomap ${PCL_LIBRARIES})

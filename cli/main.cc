@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/bench_command.h"
+#include "cli/map_accuracy.h"
 #include "cli/prepared_run.h"
 #include "cli/run_command.h"
 #include "cli/scan_command.h"
@@ -26,6 +27,9 @@ void AddRun(CLI::App& app, nodlab::cli::RunOptions& run, int& result) {
   cmd->add_option("--seed", run.seed, "override the scenario's seed");
   cmd->add_option("--speed", run.speed_mps, "override mission.speed_mps [m/s]");
   cmd->add_option("--turn-rate", run.turn_rate_radps, "override mission.turn_rate_radps [rad/s]");
+  cmd->add_flag("--export", run.export_sensors,
+                "also write DIR/export/: raw sweeps, IMU and encoder streams, true LiDAR poses "
+                "(output.export=true)");
   cmd->add_option("--set", run.overrides,
                   "override any scenario key by its dotted path, KEY=VALUE (repeatable); "
                   "`nodlab keys` lists them")
@@ -83,6 +87,14 @@ void AddScan(CLI::App& app, nodlab::cli::ScanOptions& scan, int& result) {
   cmd->callback([&] { result = nodlab::cli::ScanWorld(scan); });
 }
 
+// Hidden: the maps of a finished run against the true geometry of its world.
+void AddMapAccuracy(CLI::App& app, std::string& run_dir, int& result) {
+  CLI::App* cmd = app.add_subcommand("map-accuracy", "Score a run's map.pcd and map.bt");
+  cmd->group("");
+  cmd->add_option("run_dir", run_dir, "output folder of a `nodlab run`")->required();
+  cmd->callback([&] { result = nodlab::cli::PrintMapAccuracy(run_dir); });
+}
+
 void AddKeys(CLI::App& app, int& result) {
   CLI::App* keys = app.add_subcommand("keys", "List every scenario key with type, range, default");
   keys->callback([&] {
@@ -104,6 +116,8 @@ int main(int argc, char** argv) {
   nodlab::cli::ScanOptions scan;
   AddScan(app, scan, result);
   AddKeys(app, result);
+  std::string map_run_dir;
+  AddMapAccuracy(app, map_run_dir, result);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,8 +1,5 @@
 #include "cli/map_files.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
@@ -11,6 +8,8 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
+
+#include "cli/quiet_stderr.h"
 
 namespace nodlab::cli {
 
@@ -73,19 +72,10 @@ void OccupancyMap::Insert(const slam::RegisteredSweep& sweep) {
 
 void OccupancyMap::Write(const std::string& path) {
   impl_->tree.updateInnerOccupancy();
-  // OctoMap reports its progress on stderr (C stdio), and a run's stderr carries our one-line
-  // errors: the library's descriptor 2 goes to /dev/null while it writes.
-  std::fflush(stderr);
-  const int saved = dup(STDERR_FILENO);
-  const int null = open("/dev/null", O_WRONLY);
-  if (saved >= 0 && null >= 0) dup2(null, STDERR_FILENO);
-  const bool ok = impl_->tree.writeBinary(path);
-  std::fflush(stderr);
-  if (saved >= 0) {
-    dup2(saved, STDERR_FILENO);
-    close(saved);
-  }
-  if (null >= 0) close(null);
+  const bool ok = [&] {
+    const QuietStderr quiet;  // OctoMap's progress messages
+    return impl_->tree.writeBinary(path);
+  }();
   if (!ok) throw std::runtime_error(path + ": cannot write the OctoMap");
 }
 

@@ -102,6 +102,7 @@ std::vector<std::string> CollectOverrides(const RunOptions& options) {
   if (options.turn_rate_radps) {
     overrides.push_back("mission.turn_rate_radps=" + Number(*options.turn_rate_radps));
   }
+  if (options.export_sensors) overrides.push_back("output.export=true");
   overrides.insert(overrides.end(), options.overrides.begin(), options.overrides.end());
   return overrides;
 }
@@ -109,6 +110,10 @@ std::vector<std::string> CollectOverrides(const RunOptions& options) {
 int RunScenario(const RunOptions& options) {
   PreparedRun run = PrepareRun(options.scenario_path, CollectOverrides(options));
   const std::string& path = run.scenario.file;
+  if (run.scenario.output.export_sensors && !run.scenario.slam_enabled) {
+    throw InputError(scenario::OriginOf(run.scenario, "output.export") +
+                     ": output.export: the export holds the SLAM's sweeps: needs slam.enabled");
+  }
   const fs::path out = options.out_dir.empty() ? fs::path("runs") / fs::path(path).stem()
                                                : fs::path(options.out_dir);
   fs::create_directories(out);
@@ -158,12 +163,13 @@ int RunScenario(const RunOptions& options) {
                 ss.odometry_degenerate + ss.odometry_unmatched + ss.mapping_degenerate +
                     ss.mapping_unregistered);
   }
-  std::printf("  wrote %s/{scenario.yaml,ground_truth.tum,flight.json,timing.json%s}\n",
+  std::printf("  wrote %s/{scenario.yaml,ground_truth.tum,flight.json,timing.json%s%s}\n",
               out.string().c_str(),
               !slam ? ""
               : run.scenario.output.octomap_resolution_m > 0.0
                   ? ",estimate.tum,slam.json,map.pcd,map.bt"
-                  : ",estimate.tum,slam.json,map.pcd");
+                  : ",estimate.tum,slam.json,map.pcd",
+              slam && slam->exported_sweeps() >= 0 ? ",export/" : "");
   if (sim.status() != sim::FlightStatus::kLanded) {
     std::fprintf(stderr, "nodlab run: %s; kept what was recorded in %s\n", FailureLine(sim).c_str(),
                  out.string().c_str());

@@ -13,6 +13,7 @@ struct RunOptions {
   std::optional<uint64_t> seed;
   std::optional<double> speed_mps;
   std::optional<double> turn_rate_radps;
+  bool export_sensors = false;         // --export: output.export=true
   std::vector<std::string> overrides;  // KEY=VALUE, applied after the options above
 };
 

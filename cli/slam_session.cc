@@ -28,12 +28,20 @@ SlamSession::SlamSession(const scenario::Scenario& scenario, const sim::Simulati
     occupancy_ = std::make_unique<OccupancyMap>(scenario.output.octomap_resolution_m,
                                                 scenario.output.octomap_max_range_m, 5);
   }
+  if (scenario.output.export_sensors) {
+    export_ = std::make_unique<SensorExport>(out_dir + "/export", scenario, rig_.mount(), sim);
+  }
   Write({{sim.time_s(), BodyPose(sim)}});
 }
 
 void SlamSession::Observe(const sim::Simulation& sim) {
   rig_.Observe(sim);
   sensors::SensorStreams streams = rig_.Drain();
+  if (export_) {
+    // The same samples, in the order the SLAM gets them.
+    export_->ObserveTruth(sim);
+    export_->Add(streams);
+  }
   for (const sensors::ImuSample& s : streams.imu) loam_->AddImu(s);
   for (const sensors::ServoSample& s : streams.servo) loam_->AddServo(s);
   for (const sensors::LidarScan& s : streams.scans) loam_->AddScan(s);
@@ -54,6 +62,7 @@ void SlamSession::Write(const std::vector<slam::PoseEstimate>& poses) {
 
 void SlamSession::Finish(const std::string& out_dir) {
   loam_->Finish();
+  if (export_) export_->Finish();
   Write(loam_->TakePoses());
   estimate_.Close();
   std::vector<Eigen::Vector3d> map = loam_->mapping().edge_map().AllPoints();

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/map_files.h"
+#include "cli/sensor_export.h"
 #include "metrics/tum_trajectory.h"
 #include "scenarios/scenario.h"
 #include "sensors/sensor_rig.h"
@@ -18,7 +19,8 @@ namespace nodlab::cli {
 
 class SlamSession {
  public:
-  // Attaches to a simulation that has not stepped yet; writes out_dir/estimate.tum.
+  // Attaches to a simulation that has not stepped yet; writes out_dir/estimate.tum, and
+  // out_dir/export/ when the scenario's output.export is set.
   SlamSession(const scenario::Scenario& scenario, const sim::Simulation& sim,
               const std::string& out_dir);
 
@@ -28,6 +30,8 @@ class SlamSession {
   void Finish(const std::string& out_dir);
   const slam::Loam& loam() const { return *loam_; }
   const sensors::SensorRig& rig() const { return rig_; }
+  // Sweeps written to export/, or -1 without an export.
+  int exported_sweeps() const { return export_ ? export_->sweeps_written() : -1; }
 
  private:
   void Write(const std::vector<slam::PoseEstimate>& poses);
@@ -36,6 +40,7 @@ class SlamSession {
   std::unique_ptr<slam::Loam> loam_;
   metrics::TumWriter estimate_;
   std::unique_ptr<OccupancyMap> occupancy_;
+  std::unique_ptr<SensorExport> export_;
   double written_until_s_ = -1.0;
 };
 

@@ -178,6 +178,9 @@ ConfigSchema Bind(Scenario* s) {
            "voxel edge of the OctoMap map.bt [m]; 0 writes none");
   c.Number("output.octomap_max_range_m", &s->output.octomap_max_range_m, 1.0, 60.0,
            "rays are cut at this range when the OctoMap is built [m]");
+  c.Flag("output.export", &s->output.export_sensors,
+         "also write export/: the SLAM's sweeps as raw PCDs, its IMU and encoder streams and the "
+         "true LiDAR poses, for other SLAM systems (needs slam.enabled)");
   return c;
 }
 

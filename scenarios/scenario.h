@@ -20,6 +20,8 @@ struct OutputConfig {
   // OctoMap map.bt: voxel edge [m] (0 writes none) and the range rays are cut at [m].
   double octomap_resolution_m = 0.1;
   double octomap_max_range_m = 20.0;
+  // Also write export/: the SLAM's sweeps raw, its IMU and encoder streams, true LiDAR poses.
+  bool export_sensors = false;
 };
 
 struct Scenario {

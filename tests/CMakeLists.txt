@@ -16,13 +16,16 @@ add_executable(nodlab_tests
   imu_compensator_test.cc
   imu_model_test.cc
   loam_flight_test.cc
+  map_accuracy_test.cc
   rotor_mixer_test.cc
   run_cli_test.cc
   scan_cli_test.cc
   scan_timing_test.cc
+  sensor_export_test.cc
   sensor_rig_test.cc
   servo_motor_test.cc
   slam_frontend_test.cc
+  surface_distance_test.cc
   trajectory_test.cc
   utm30lx_model_test.cc
   vehicle_test.cc
@@ -33,6 +36,7 @@ target_compile_definitions(nodlab_tests PRIVATE
   NODLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   NODLAB_BINARY="$<TARGET_FILE:nodlab>")
 target_link_libraries(nodlab_tests PRIVATE nodlab_cli_lib nodlab_scenario nodlab_sensors nodlab_slam nodlab_sim
-                      nodlab_metrics Catch2::Catch2WithMain)
+                      nodlab_metrics nlohmann_json::nlohmann_json octomap Catch2::Catch2WithMain)
+target_include_directories(nodlab_tests PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 add_dependencies(nodlab_tests nodlab)
 catch_discover_tests(nodlab_tests)
