@@ -31,9 +31,9 @@ Seconds of simulated time since the run's start, the stamps the SLAM core used.
   `t_start_s` [s], 0 <= t <= t_end_s - t_start_s, non-decreasing. Raw: no motion compensation.
   Returns from the airframe itself (inside the SLAM's self box on the body) and returns under
   0.3 m are dropped as the SLAM drops them: they move with the sensor and would pin an ICP.
-- `imu.csv`: `t_s` ends the interval each sample's means cover (150 Hz); gyro = mean angular
-  rate [rad/s] and accel = mean specific force [m/s^2] (+9.81 on z at rest), both in the body
-  frame; `qw,qx,qy,qz` = the autopilot's attitude estimate, world from body, scalar FIRST.
+- `imu.csv`: `t_s` ends the interval each sample's means cover (`imu.rate_hz` in
+  `extrinsics.json`, 150 Hz by default); gyro = mean angular rate [rad/s] and accel = mean
+  specific force [m/s^2] (+9.81 on z at rest), both in the body frame; `qw,qx,qy,qz` = the autopilot's attitude estimate, world from body, scalar FIRST.
 - `servo.csv`: `t_s` = when the host received the reading, `t_latched_s` = t_s - latency = when
   the position was measured, `angle_rad` = (position_tick - 512) * 300/1024 degrees.
 - `lidar_poses_true.tum` (and `_end.tum`): the true `T_world_lidar_base` at each sweep's

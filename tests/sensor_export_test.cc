@@ -119,7 +119,7 @@ double Percentile(std::vector<double> v, double q) {
 
 }  // namespace
 
-TEST_CASE("--export writes the SLAM's sweeps raw, and the true poses put them on the walls",
+TEST_CASE("run --export writes the SLAM's sweeps raw, and the true poses put them on the walls",
           "[export]") {
   test::TempDir dir;
   const std::string room = test::SourcePath("scenarios/room_turn.yaml");
@@ -225,7 +225,7 @@ TEST_CASE("--export writes the SLAM's sweeps raw, and the true poses put them on
   CHECK(scores.octomap->recall > 0.3);
 }
 
-TEST_CASE("--export without the SLAM is refused before anything is written", "[export]") {
+TEST_CASE("run --export without the SLAM is refused before anything is written", "[export]") {
   test::TempDir dir;
   const test::CliResult r =
       test::RunNodlab({"run", test::SourcePath("scenarios/room_turn.yaml"), "--export", "--set",
