@@ -93,7 +93,7 @@ Pcd ReadPcd(const std::string& path) {
 struct SweepRow {
   int index, points;
   std::string file;
-  double t_start_s, t_end_s;
+  double t_start_s, t_end_s, slam_t0_s, slam_t1_s;
 };
 
 std::vector<SweepRow> ReadSweeps(const std::string& path) {
@@ -106,7 +106,8 @@ std::vector<SweepRow> ReadSweeps(const std::string& path) {
     std::replace(line.begin(), line.end(), ',', ' ');
     std::istringstream row(line);
     SweepRow r;
-    REQUIRE(static_cast<bool>(row >> r.index >> r.file >> r.t_start_s >> r.t_end_s >> r.points));
+    REQUIRE(static_cast<bool>(row >> r.index >> r.file >> r.t_start_s >> r.t_end_s >> r.points >>
+                              r.slam_t0_s >> r.slam_t1_s));
     rows.push_back(r);
   }
   return rows;
@@ -155,6 +156,14 @@ TEST_CASE("run --export writes the SLAM's sweeps raw, and the true poses put the
   const nlohmann::json slam = nlohmann::json::parse(test::ReadFile(dir.File("a/slam.json")));
   CHECK(static_cast<int>(sweeps.size()) == slam["sweeps"].get<int>());
   REQUIRE(sweeps.size() > 10);
+  // The boundaries are the SLAM's: estimate.tum has a pose at each sweep's end.
+  const std::vector<StampedPose> estimate = ReadTum(dir.File("a/estimate.tum"));
+  for (size_t k = 0; k < sweeps.size(); ++k) {
+    const double t1 = sweeps[k].slam_t1_s;
+    CHECK(std::any_of(estimate.begin(), estimate.end(),
+                      [t1](const StampedPose& p) { return std::abs(p.t_s - t1) < 1e-6; }));
+    if (k > 0) CHECK(sweeps[k].slam_t0_s == sweeps[k - 1].slam_t1_s);
+  }
   const std::vector<StampedPose> starts = ReadTum(ex + "lidar_poses_true.tum");
   REQUIRE(starts.size() == sweeps.size());
 
