@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/map_accuracy.h"
 #include "metrics/metrics_json.h"
 #include "metrics/trajectory_error.h"
 #include "metrics/tum_trajectory.h"
@@ -35,8 +36,17 @@ metrics::RunMetrics ScoreRun(const FinishedRun& run, std::string* why_unscored) 
   } catch (const metrics::TrajectoryError& e) {
     why = e.what();
   }
-  // Map accuracy (map.pcd and map.bt against the world) is filled in here; null until then.
-  scored.map = metrics::MapScores{};
+  if (run.slam_ran && run.landed && run.scenario) {
+    const MapAccuracy maps = ScoreRunMaps(*run.scenario, run.out_dir);
+    if (maps.map_error) {
+      scored.map.map_error_mean_m = maps.map_error->mean_m;
+      scored.map.map_error_p95_m = maps.map_error->p95_m;
+    }
+    if (maps.octomap) {
+      scored.map.octomap_precision = maps.octomap->precision;
+      scored.map.octomap_recall = maps.octomap->recall;
+    }
+  }
   if (why_unscored) *why_unscored = why;
   return scored;
 }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "metrics/run_metrics.h"
+#include "scenarios/scenario.h"
 
 namespace nodlab::cli {
 
@@ -12,6 +13,8 @@ struct FinishedRun {
   std::string out_dir;      // holds ground_truth.tum and, with SLAM, estimate.tum
   std::string environment;  // the scenario's, "indoor" or "outdoor"
   bool slam_ran = false;
+  // The run's scenario, for its world's true surfaces (map accuracy); null leaves maps unscored.
+  const scenario::Scenario* scenario = nullptr;
   bool landed = false;  // trajectory figures are only scored for a completed flight
   metrics::RunCost cost;
 };

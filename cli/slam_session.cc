@@ -45,12 +45,20 @@ SlamSession::SlamSession(const scenario::Scenario& scenario, const sim::Simulati
     occupancy_ = std::make_unique<OccupancyMap>(scenario.output.octomap_resolution_m,
                                                 scenario.output.octomap_max_range_m, 5);
   }
+  if (scenario.output.export_sensors) {
+    export_ = std::make_unique<SensorExport>(out_dir + "/export", scenario, rig_.mount(), sim);
+  }
   Write({{sim.time_s(), BodyPose(sim)}});
 }
 
 void SlamSession::Observe(const sim::Simulation& sim) {
   rig_.Observe(sim);
   sensors::SensorStreams streams = rig_.Drain();
+  if (export_) {
+    // The true motion at every step; the same samples, in the order the SLAM gets them.
+    export_->ObserveTruth(sim);
+    export_->Add(streams);
+  }
   // Most physics steps bring no sample: the clock is read only when the core has work.
   if (streams.imu.empty() && streams.servo.empty() && streams.scans.empty()) return;
   std::vector<slam::PoseEstimate> poses;
@@ -85,6 +93,7 @@ void SlamSession::Finish(const std::string& out_dir) {
     loam_->Finish();
     poses = loam_->TakePoses();
   }
+  if (export_) export_->Finish();
   Write(poses);
   estimate_.Close();
   std::vector<Eigen::Vector3d> map = loam_->mapping().edge_map().AllPoints();

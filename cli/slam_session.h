@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/map_files.h"
+#include "cli/sensor_export.h"
 #include "metrics/tum_trajectory.h"
 #include "scenarios/scenario.h"
 #include "sensors/sensor_rig.h"
@@ -18,7 +19,8 @@ namespace nodlab::cli {
 
 class SlamSession {
  public:
-  // Attaches to a simulation that has not stepped yet; writes out_dir/estimate.tum.
+  // Attaches to a simulation that has not stepped yet; writes out_dir/estimate.tum, and
+  // out_dir/export/ when the scenario's output.export is set.
   SlamSession(const scenario::Scenario& scenario, const sim::Simulation& sim,
               const std::string& out_dir);
 
@@ -31,6 +33,8 @@ class SlamSession {
   // it or takes its output, and Finish. Not the sensors, the files or the OctoMap.
   double slam_cpu_s() const { return slam_cpu_s_; }
   const sensors::SensorRig& rig() const { return rig_; }
+  // Sweeps written to export/, or -1 without an export.
+  int exported_sweeps() const { return export_ ? export_->sweeps_written() : -1; }
 
  private:
   void Write(const std::vector<slam::PoseEstimate>& poses);
@@ -39,6 +43,7 @@ class SlamSession {
   std::unique_ptr<slam::Loam> loam_;
   metrics::TumWriter estimate_;
   std::unique_ptr<OccupancyMap> occupancy_;
+  std::unique_ptr<SensorExport> export_;
   double written_until_s_ = -1.0;
   double slam_cpu_s_ = 0.0;
 };

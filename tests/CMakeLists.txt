@@ -22,14 +22,17 @@ add_executable(nodlab_tests
   map_thinning_test.cc
   report_cli_test.cc
   report_html_test.cc
+  map_accuracy_test.cc
   rotor_mixer_test.cc
   run_cli_test.cc
   scan_cli_test.cc
   scan_timing_test.cc
   scene_render_test.cc
+  sensor_export_test.cc
   sensor_rig_test.cc
   servo_motor_test.cc
   slam_frontend_test.cc
+  surface_distance_test.cc
   trajectory_metrics_test.cc
   trajectory_test.cc
   tum_trajectory_test.cc
@@ -42,7 +45,8 @@ target_compile_definitions(nodlab_tests PRIVATE
   NODLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   NODLAB_BINARY="$<TARGET_FILE:nodlab>")
 target_link_libraries(nodlab_tests PRIVATE nodlab_cli_lib nodlab_scenario nodlab_sensors nodlab_slam nodlab_sim
-                      nodlab_metrics nodlab_report PkgConfig::STB
-                      Catch2::Catch2WithMain)
+                      nodlab_metrics nodlab_report PkgConfig::STB nlohmann_json::nlohmann_json
+                      octomap Catch2::Catch2WithMain)
+target_include_directories(nodlab_tests PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 add_dependencies(nodlab_tests nodlab)
 catch_discover_tests(nodlab_tests)
