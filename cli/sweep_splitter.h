@@ -1,17 +1,14 @@
-// The SLAM core's sweeps rebuilt from the same sensor streams by the same rules as slam::Loam
-// (slam/loam.cc), for exporting them raw: sweep boundaries are the servo's reversals found by
-// slam::SweepDetector on the encoder stream; a scan is taken once the encoder has run
-// `reversal_certainty_s` past its end (and the IMU covers it, when the SLAM uses the IMU); it
-// joins the sweep open at its middle step; its points are placed on the airframe by
-// slam::AssembleScanLine with the measured servo angle at each step's instant, the airframe's
-// own returns dropped by the same box and minimum range. Nothing is motion-compensated.
+// The SLAM core's sweeps from the same sensor streams, for exporting them raw: the same
+// slam::SweepAssembler as slam::Loam's (boundaries at the servo's reversals, points placed with
+// the measured servo angle at each step's instant, the airframe's own returns dropped), fed the
+// same way (a scan is taken once the IMU covers it, when the SLAM uses the IMU). Nothing is
+// motion-compensated.
 //
 // Fed the same samples in the same order as the SLAM, it gives the SLAM's sweep count (tested
 // against slam.json) and its boundaries.
 #pragma once
 
 #include <cstdint>
-#include <deque>
 #include <optional>
 #include <vector>
 
@@ -19,8 +16,7 @@
 
 #include "sensors/sensor_types.h"
 #include "slam/loam.h"
-#include "slam/servo_track.h"
-#include "slam/sweep_detector.h"
+#include "slam/sweep_assembler.h"
 
 namespace nodlab::cli {
 
@@ -58,23 +54,16 @@ class SweepSplitter {
   const RawSweep* open_sweep() const { return open_ && open_->scans > 0 ? &*open_ : nullptr; }
 
  private:
-  bool Ready(const sensors::LidarScan& scan) const;
   void Process();
-  void AddLine(const sensors::LidarScan& scan);
-  void Close(double t1_s);
+  void Take(const slam::SweepItem& item);
 
   slam::SlamConfig config_;
-  sensors::LidarMount mount_;
-  slam::ServoTrack servo_;
-  slam::SweepDetector detector_;
+  slam::SweepAssembler assembler_;
   // What slam::ImuCompensator::Covers needs: the first and last sample time, and how many.
   double imu_first_s_ = 0.0;
   double imu_last_s_ = 0.0;
   int imu_count_ = 0;
-  std::deque<sensors::LidarScan> pending_;
-  std::deque<double> reversals_;
   std::optional<RawSweep> open_;
-  double last_line_end_s_ = 0.0;
   int next_index_ = 0;
   std::vector<RawSweep> done_;
 };

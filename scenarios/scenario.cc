@@ -87,7 +87,7 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
   c->Number("slam.notch_q", &k.imu.filter.notch_q, 0.1, 100.0, "quality factor of the notch");
   c->Number("slam.imu_time_offset_s", &k.imu.time_offset_s, -1.0, 1.0,
             "added to IMU timestamps to put them on the LiDAR's clock [s]");
-  c->Number("slam.encoder_latency_s", &k.encoder_latency_s, 0.0, 0.1,
+  c->Number("slam.encoder_latency_s", &k.sweeps.encoder_latency_s, 0.0, 0.1,
             "encoder latch-to-receipt latency the SLAM assumes [s]");
   c->Number("slam.start_sigma_m", &k.mapping.start_sigma_m, 1e-4, 10.0,
             "how far a sweep's start may move from the previous sweep's end [m]");

@@ -16,6 +16,7 @@ add_library(nodlab_slam
   registration.cc
   scan_line.cc
   servo_track.cc
+  sweep_assembler.cc
   sweep_detector.cc
   voxel_map.cc
 )

@@ -18,8 +18,7 @@ Loam::Loam(const SlamConfig& config, const sensors::LidarMount& mount,
            const Pose3& T_world_body_start)
     : config_(config),
       mount_(mount),
-      servo_(config.encoder_latency_s),
-      detector_(config.reversal_hysteresis_rad),
+      assembler_(config.sweeps, mount),
       imu_(config.imu),
       odometry_(config.odometry),
       mapping_(config.mapping),
@@ -31,56 +30,41 @@ void Loam::AddImu(const sensors::ImuSample& sample) {
 }
 
 void Loam::AddServo(const sensors::ServoSample& sample) {
-  if (!servo_.Add(sample)) return;
-  const double latched_s = sample.t_s - config_.encoder_latency_s;
-  if (auto reversal = detector_.Add(latched_s, sensors::Ax18a::TickToRad(sample.position_tick))) {
-    reversals_.push_back(*reversal);
-  }
+  assembler_.AddServo(sample);
   Process();
 }
 
 void Loam::AddScan(const sensors::LidarScan& scan) {
-  pending_.push_back(scan);
+  assembler_.AddScan(scan);
   Process();
-}
-
-bool Loam::Ready(const sensors::LidarScan& scan) const {
-  const double end_s = scan.StepTime(scan.step_count() - 1);
-  if (servo_.latest_s() < end_s + config_.reversal_certainty_s) return false;
-  return !config_.use_imu || imu_.Covers(end_s);
 }
 
 void Loam::Process() {
   CollectFinishedMapping(/*wait=*/false);
-  while (!pending_.empty() && Ready(pending_.front())) {
-    const sensors::LidarScan scan = std::move(pending_.front());
-    pending_.pop_front();
+  const auto covered = [this](double t_s) { return !config_.use_imu || imu_.Covers(t_s); };
+  while (true) {
+    std::optional<SweepItem> item;
+    {
+      const StageScope scope(observer_, SlamStage::kFeatures);
+      item = assembler_.Next(covered);
+    }
+    if (!item) return;
+    sweep_t0_s_ = item->t0_s;
+    if (item->kind == SweepItem::Kind::kSweepEnd) {
+      FinishSweep(item->t1_s);
+      continue;
+    }
     ++stats_.scans;
-    const double mid_s = scan.StepTime(scan.step_count() / 2);
-    while (!reversals_.empty() && reversals_.front() <= mid_s) {
-      if (sweep_open_) FinishSweep(reversals_.front());
-      sweep_open_ = true;
-      sweep_t0_s_ = reversals_.front();
-      reversals_.pop_front();
-    }
-    if (!sweep_open_) {
-      sweep_open_ = true;
-      sweep_t0_s_ = scan.t_s;
-    }
-    AddLine(scan);
+    if (item->line) AddLine(item->scan, *item->line);
   }
 }
 
-void Loam::AddLine(const sensors::LidarScan& scan) {
-  std::optional<ScanLine> assembled;
+void Loam::AddLine(const sensors::LidarScan& scan, const ScanLine& line) {
   Features f;
   {
     const StageScope scope(observer_, SlamStage::kFeatures);
-    assembled = AssembleScanLine(scan, servo_, mount_, config_.assembly);
-    if (!assembled) return;
-    f = ExtractFeatures(*assembled, config_.features);
+    f = ExtractFeatures(line, config_.features);
   }
-  const ScanLine& line = *assembled;
   const int id = next_line_++;
   const auto add = [&](const std::vector<int>& indices, std::vector<FeaturePoint>* out) {
     for (int i : indices) out->push_back({line.points[i].p_body, line.points[i].t_s, id});
@@ -89,7 +73,6 @@ void Loam::AddLine(const sensors::LidarScan& scan) {
   add(f.less_sharp, &sweep_.less_sharp);
   add(f.flat, &sweep_.flat);
   add(f.less_flat, &sweep_.less_flat);
-  last_line_end_s_ = line.points.empty() ? line.t_s : line.points.back().t_s;
   // At the scan's middle, which lies before the sweep's end (that is how scans are assigned to
   // sweeps), so the sweep's final pose never comes out before an odometry pose.
   const double mid_s = scan.StepTime(scan.step_count() / 2);
@@ -258,14 +241,15 @@ void Loam::StartNextSweep(double t_s) {
   partial_t_s_ = t_s;
   sweep_.Clear();
   lines_in_sweep_ = 0;
-  servo_.DropBefore(t_s - 1.0);
   imu_.DropBefore(t_s - 1.0);
 }
 
 void Loam::Finish() {
-  if (sweep_open_) FinishSweep(last_line_end_s_);
+  if (std::optional<SweepItem> end = assembler_.Finish()) {
+    sweep_t0_s_ = end->t0_s;
+    FinishSweep(end->t1_s);
+  }
   CollectFinishedMapping(/*wait=*/true);
-  sweep_open_ = false;
 }
 
 Loam::~Loam() {

@@ -28,28 +28,20 @@
 #include "slam/lidar_mapping.h"
 #include "slam/lidar_odometry.h"
 #include "slam/mapping_job.h"
-#include "slam/scan_line.h"
-#include "slam/servo_track.h"
 #include "slam/stage_observer.h"
-#include "slam/sweep_detector.h"
+#include "slam/sweep_assembler.h"
 
 namespace nodlab::slam {
 
 struct SlamConfig {
-  AssemblyConfig assembly;
+  // Sweeps and scan lines from the encoder and LiDAR streams (latency, reversal detection).
+  SweepAssemblerConfig sweeps;
   FeatureConfig features;
   OdometryConfig odometry;
   MappingConfig mapping;
   ImuCompensatorConfig imu;
   // Use the IMU compensator at all; false is LOAM alone (constant-velocity de-skew).
   bool use_imu = true;
-  // The encoder's latch-to-receipt latency, as configured on the UAV [s].
-  double encoder_latency_s = 0.002;
-  // How far the servo must come back from an extreme to count as a reversal [rad] (3 ticks).
-  double reversal_hysteresis_rad = 3.0 * sensors::Ax18a::kRadPerTick;
-  // A scan is processed only once the encoder has run this far past it, so a reversal before
-  // it is known for certain [s].
-  double reversal_certainty_s = 0.05;
   // Odometry runs every this many scan lines (10 = 4 Hz at 40 scans/s), and at each sweep's end.
   int scans_per_odometry = 10;
   // Map on a worker thread, in parallel with the odometry (flight); false maps in lockstep.
@@ -120,8 +112,7 @@ class Loam {
 
  private:
   void Process();
-  bool Ready(const sensors::LidarScan& scan) const;
-  void AddLine(const sensors::LidarScan& scan);
+  void AddLine(const sensors::LidarScan& scan, const ScanLine& line);
   void RunOdometry(double t_s);
   void FinishSweep(double t1_s);
   MappingJob PrepareMapping(double t1_s, const ImuSweep& imu) const;
@@ -137,18 +128,13 @@ class Loam {
 
   SlamConfig config_;
   sensors::LidarMount mount_;
-  ServoTrack servo_;
-  SweepDetector detector_;
+  SweepAssembler assembler_;
   ImuCompensator imu_;
   LidarOdometry odometry_;
   LidarMapping mapping_;
 
-  std::deque<sensors::LidarScan> pending_;
-  std::deque<double> reversals_;
   SweepFeatures sweep_;
-  bool sweep_open_ = false;
   double sweep_t0_s_ = 0.0;
-  double last_line_end_s_ = 0.0;
   int lines_in_sweep_ = 0;
   int next_line_ = 0;
   // The last sweep's motion and duration: the constant-velocity prior.

@@ -9,6 +9,7 @@
 #include "slam/feature_extractor.h"
 #include "slam/scan_line.h"
 #include "slam/servo_track.h"
+#include "slam/sweep_assembler.h"
 #include "slam/sweep_detector.h"
 #include "tests/test_support.h"
 
@@ -55,6 +56,55 @@ TEST_CASE("sweeps are found at the servo's reversals in a quantised jittery stre
   // about a tick.
   CHECK(track.AngleAt(9.253) == Approx(NodAngle(9.253)).margin(2 * Ax18a::kRadPerTick));
   CHECK(!track.Add({5.0, 512}));  // out of order
+}
+
+TEST_CASE("the sweep assembler ends sweeps at reversals and gives each scan to one sweep",
+          "[slam]") {
+  std::mt19937_64 rng(5);
+  slam::SweepAssembler assembler({}, sensors::LidarMount{});
+  std::vector<slam::SweepItem> items;
+  const auto always = [](double) { return true; };
+  const auto drain = [&] {
+    while (auto item = assembler.Next(always)) items.push_back(std::move(*item));
+  };
+  // 4 s of a 1 Hz nod: encoder at 100 Hz, scans every 25 ms, interleaved as they arrive.
+  int next_scan = 0;
+  for (int k = 0; k <= 400; ++k) {
+    const double latch = 0.01 * k;
+    assembler.AddServo({latch + 0.002, Tick(NodAngle(latch), 0.3, &rng)});
+    while (0.025 * next_scan + Utm30lx::kScanPeriodS <= latch + 0.002) {
+      sensors::LidarScan scan;
+      scan.t_s = 0.025 * next_scan++;
+      scan.range_m.assign(Utm30lx::kSteps, 5.0f);
+      scan.intensity.assign(Utm30lx::kSteps, 1000);
+      assembler.AddScan(scan);
+    }
+    drain();
+  }
+  if (auto end = assembler.Finish()) items.push_back(std::move(*end));
+  std::vector<double> ends;
+  int scans = 0;
+  double open_t0 = -1.0;
+  for (const slam::SweepItem& item : items) {
+    if (item.kind == slam::SweepItem::Kind::kSweepEnd) {
+      CHECK(item.t0_s == open_t0);
+      ends.push_back(item.t1_s);
+      continue;
+    }
+    ++scans;
+    open_t0 = item.t0_s;
+    REQUIRE(item.line);
+    // A scan belongs to the sweep its middle step lies in.
+    const double mid_s = item.scan.StepTime(item.scan.step_count() / 2);
+    CHECK(mid_s >= item.t0_s);
+    if (!ends.empty()) CHECK(item.t0_s == ends.back());
+  }
+  // Reversals at 0.5, 1.5, 2.5, 3.5 s; the last sweep ends at its last point.
+  REQUIRE(ends.size() == 5);
+  for (int i = 0; i < 4; ++i) CHECK(ends[i] == Approx(0.5 + i).margin(0.015));
+  CHECK(ends[4] > 3.9);
+  // Every scan whose end the encoder had passed by 50 ms was taken, once.
+  CHECK(scans >= next_scan - 4);
 }
 
 TEST_CASE("scan lines place returns on the airframe frame and drop the airframe itself", "[slam]") {
