@@ -13,8 +13,9 @@
 
 #include "cli/peak_memory.h"
 #include "cli/prepared_run.h"
-#include "cli/run_scoring.h"
 #include "cli/report_command.h"
+#include "cli/run_gate.h"
+#include "cli/run_scoring.h"
 #include "cli/slam_session.h"
 #include "metrics/tum_trajectory.h"
 
@@ -109,6 +110,18 @@ void PrintScore(const metrics::RunMetrics& scored, const std::string& why_unscor
   std::printf("  loop-closure drift %.2f%% (target %.1f%%): %s; ATE %.3f m, end error %.3f m\n",
               *m.loop_closure_drift_pct, m.drift_target_pct, m.pass ? "PASS" : "FAIL", m.ate_rmse_m,
               m.end_error_m);
+}
+
+// The scenario's regression budgets, if it sets any: kExitGateFailed naming each one missed.
+int CheckGate(const scenario::Scenario& scenario, const metrics::RunMetrics& scored) {
+  if (!scenario.gate.any()) return kExitOk;
+  const std::vector<std::string> failures = GateFailures(scenario.gate, scored);
+  if (failures.empty()) {
+    std::printf("  gate: PASS (%s)\n", GateSummary(scenario.gate).c_str());
+    return kExitOk;
+  }
+  for (const std::string& f : failures) std::fprintf(stderr, "nodlab run: gate: %s\n", f.c_str());
+  return kExitGateFailed;
 }
 
 }  // namespace
@@ -206,7 +219,7 @@ int RunScenario(const RunOptions& options) {
                  out.string().c_str());
     return kExitRunFailed;
   }
-  return kExitOk;
+  return CheckGate(run.scenario, scored);
 }
 
 }  // namespace nodlab::cli

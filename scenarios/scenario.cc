@@ -183,6 +183,13 @@ ConfigSchema Bind(Scenario* s) {
   c.Flag("output.export", &s->output.export_sensors,
          "also write export/: the SLAM's sweeps as raw PCDs, its IMU and encoder streams and the "
          "true LiDAR poses, for other SLAM systems (needs slam.enabled)");
+  c.Number("gate.max_drift_pct", &s->gate.max_drift_pct, 0.0, 100.0,
+           "CI budget: a loop-closure drift above this fails the run, exit 4 [%]; 0 = none");
+  c.Number("gate.max_ate_m", &s->gate.max_ate_m, 0.0, 1000.0,
+           "CI budget: an ATE RMSE above this fails the run, exit 4 [m]; 0 = none");
+  c.Number(
+      "gate.max_map_error_p95_m", &s->gate.max_map_error_p95_m, 0.0, 100.0,
+      "CI budget: a map error (95th percentile) above this fails the run, exit 4 [m]; 0 = none");
   return c;
 }
 

@@ -24,6 +24,15 @@ struct OutputConfig {
   bool export_sensors = false;
 };
 
+// Regression budgets: a run that misses any of them fails (`nodlab run` exits 4 once every file
+// is written), so CI can gate on a scenario. 0 sets no budget.
+struct GateConfig {
+  double max_drift_pct = 0.0;        // loop-closure drift [%]
+  double max_ate_m = 0.0;            // ATE RMSE without alignment [m]
+  double max_map_error_p95_m = 0.0;  // 95th percentile of the map points' distance to the world
+  bool any() const { return max_drift_pct > 0.0 || max_ate_m > 0.0 || max_map_error_p95_m > 0.0; }
+};
+
 struct Scenario {
   // MJCF file of static geometry the vehicle flies through.
   std::string world;
@@ -45,6 +54,7 @@ struct Scenario {
   uint64_t slam_scans_per_odometry = 10;
   slam::SlamConfig slam;
   OutputConfig output;
+  GateConfig gate;
 
   // Where each key's value came from ("file:line", "--set"), for later error messages.
   Origins origins;

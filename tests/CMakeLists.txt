@@ -27,6 +27,7 @@ add_executable(nodlab_tests
   run_cli_test.cc
   scan_cli_test.cc
   scan_timing_test.cc
+  scenario_gates_test.cc
   scene_render_test.cc
   sensor_export_test.cc
   sensor_rig_test.cc

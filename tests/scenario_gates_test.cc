@@ -1,0 +1,64 @@
+// The scenario gates CI runs: short missions whose scenario files carry regression budgets
+// (`gate:`). Each is flown by `nodlab run` as a user would; its metrics.json must meet the
+// budgets the scenario states, and `nodlab run` must say so with its exit code. A gate that
+// cannot fail would be worthless, so the last case regresses the SLAM on purpose (the IMU
+// compensator off) and expects the run to fail its gate.
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include "scenarios/scenario.h"
+#include "tests/test_support.h"
+
+using namespace nodlab;
+
+namespace {
+
+void CheckGate(const std::string& relative) {
+  const std::string path = test::SourcePath(relative);
+  const scenario::Scenario scenario = scenario::LoadScenario(path, {});
+  REQUIRE(scenario.gate.max_drift_pct > 0.0);
+  test::TempDir dir;
+  const test::CliResult run = test::RunNodlab({"run", path, "--out", dir.path()});
+  INFO(run.out << run.err);
+  CHECK(run.exit_code == 0);
+  const nlohmann::json m = nlohmann::json::parse(test::ReadFile(dir.File("metrics.json")));
+  INFO(relative << ": drift " << m["loop_closure_drift_pct"] << "%, ATE " << m["ate_rmse_m"]
+                << " m, map error p95 " << m["map_error_p95_m"] << " m");
+  CHECK(m["pass"].get<bool>());
+  CHECK(m["loop_closure_drift_pct"].get<double>() <= scenario.gate.max_drift_pct);
+  CHECK(m["loop_closure_drift_pct"].get<double>() <= m["drift_target_pct"].get<double>());
+  if (scenario.gate.max_ate_m > 0.0)
+    CHECK(m["ate_rmse_m"].get<double>() <= scenario.gate.max_ate_m);
+  if (scenario.gate.max_map_error_p95_m > 0.0) {
+    CHECK(m["map_error_p95_m"].get<double>() <= scenario.gate.max_map_error_p95_m);
+  }
+  CHECK(run.out.find("gate: PASS") != std::string::npos);
+}
+
+}  // namespace
+
+TEST_CASE("gate: a shortened indoor loop at 2 m/s and 1 rad/s meets its budgets", "[gate]") {
+  CheckGate("scenarios/gates/indoor_short.yaml");
+}
+
+TEST_CASE("gate: the room-turn mission meets its budgets", "[gate]") {
+  CheckGate("scenarios/room_turn.yaml");
+}
+
+TEST_CASE("gate: a short outdoor leg meets its budgets", "[gate]") {
+  CheckGate("scenarios/gates/outdoor_short.yaml");
+}
+
+TEST_CASE("gate: a regressed SLAM fails the room-turn gate with exit code 4", "[gate]") {
+  test::TempDir dir;
+  const test::CliResult run = test::RunNodlab({"run", test::SourcePath("scenarios/room_turn.yaml"),
+                                               "--out", dir.path(), "--set", "slam.imu=false"});
+  INFO(run.out << run.err);
+  CHECK(run.exit_code == 4);
+  CHECK(run.err.find("nodlab run: gate: loop-closure drift") != std::string::npos);
+  // Everything was still written: the failure is in the scores, not the run.
+  const nlohmann::json m = nlohmann::json::parse(test::ReadFile(dir.File("metrics.json")));
+  CHECK(m["loop_closure_drift_pct"].get<double>() > 1.0);
+  CHECK(!test::ReadFile(dir.File("report.html")).empty());
+}
