@@ -1,5 +1,6 @@
 #include "slam/lidar_odometry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -21,8 +22,11 @@ std::vector<Correspondence> LidarOdometry::Match(const SweepFeatures& current, d
                                                  double t_s, const Vector6d& x,
                                                  OdometryReport* report) const {
   std::vector<Correspondence> cs;
-  std::vector<int> idx;
-  std::vector<double> d2;
+  // Bounded searches: candidates beyond the match distance would be rejected anyway.
+  constexpr int kMaxCandidates = 64;
+  const int candidates = std::min(config_.candidates, kMaxCandidates);
+  int idx[kMaxCandidates];
+  double d2[kMaxCandidates];
   const double max2 = config_.max_match_distance_m * config_.max_match_distance_m;
   const auto neighbouring = [&](int a, int b) {
     return a != b && std::abs(a - b) <= config_.neighbour_lines;
@@ -30,10 +34,10 @@ std::vector<Correspondence> LidarOdometry::Match(const SweepFeatures& current, d
   for (const FeaturePoint& f : current.sharp) {
     const double s = Fraction(f.t_s, t0_s, t_s);
     const Eigen::Vector3d& p = f.p_body;
-    const int n = edge_tree_.Nearest(ApplyMotion(x, s, p), config_.candidates, &idx, &d2);
-    if (n < 2 || d2[0] > max2) continue;
+    const int n = edge_tree_.NearestWithin(ApplyMotion(x, s, p), candidates, max2, idx, d2);
+    if (n < 2) continue;
     const int line_j = edge_lines_[idx[0]];
-    for (int k = 1; k < n && d2[k] <= max2; ++k) {
+    for (int k = 1; k < n; ++k) {
       if (!neighbouring(edge_lines_[idx[k]], line_j)) continue;
       cs.push_back(LineThrough(p, s, edge_tree_.points()[idx[0]], edge_tree_.points()[idx[k]]));
       ++report->edge_matches;
@@ -43,11 +47,11 @@ std::vector<Correspondence> LidarOdometry::Match(const SweepFeatures& current, d
   for (const FeaturePoint& f : current.flat) {
     const double s = Fraction(f.t_s, t0_s, t_s);
     const Eigen::Vector3d& p = f.p_body;
-    const int n = plane_tree_.Nearest(ApplyMotion(x, s, p), config_.candidates, &idx, &d2);
-    if (n < 3 || d2[0] > max2) continue;
+    const int n = plane_tree_.NearestWithin(ApplyMotion(x, s, p), candidates, max2, idx, d2);
+    if (n < 3) continue;
     const int line_j = plane_lines_[idx[0]];
     int l = -1, m = -1;
-    for (int k = 1; k < n && d2[k] <= max2 && (l < 0 || m < 0); ++k) {
+    for (int k = 1; k < n && (l < 0 || m < 0); ++k) {
       const int line = plane_lines_[idx[k]];
       if (l < 0 && line == line_j) l = idx[k];
       if (m < 0 && neighbouring(line, line_j)) m = idx[k];

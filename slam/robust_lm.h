@@ -88,21 +88,29 @@ Eigen::Matrix<double, N, 1> SolveRobustLm(
     for (int i = 0; i < count; ++i) sum += robust_lm::Rho(residual(i, at, nullptr), c);
     return sum;
   };
-  std::vector<Row> jacobians(count);
+  // Rows of the Jacobian, then the same scaled by the square root of their weights: the normal
+  // equations come from one blocked product rather than an outer product per residual.
+  Eigen::Matrix<double, Eigen::Dynamic, N> J(count, N), Jw(count, N);
+  Eigen::VectorXd rw(count);
+  Row row;
   for (r.iterations = 0; r.iterations < config.max_iterations && count > 0; ++r.iterations) {
     // One pass gives the residuals (for the cut-off) and their Jacobians.
-    for (int i = 0; i < count; ++i) res[i] = residual(i, x, &jacobians[i]);
+    for (int i = 0; i < count; ++i) {
+      res[i] = residual(i, x, &row);
+      J.row(i) = row;
+    }
     const double c = robust_lm::CutOff(res, r.iterations, config);
-    Mat H = prior_information;
-    Vec g = prior_information * (x - prior_mean);
     double here = 0.5 * (x - prior_mean).dot(prior_information * (x - prior_mean));
     for (int i = 0; i < count; ++i) {
-      const double w = robust_lm::Weight(res[i], c);
+      const double sw = std::sqrt(robust_lm::Weight(res[i], c));
       here += robust_lm::Rho(res[i], c);
-      if (w == 0.0) continue;
-      H.noalias() += w * jacobians[i].transpose() * jacobians[i];
-      g.noalias() += w * jacobians[i].transpose() * res[i];
+      Jw.row(i) = sw * J.row(i);
+      rw[i] = sw * res[i];
     }
+    Mat H = prior_information;
+    H.noalias() += Jw.transpose() * Jw;
+    Vec g = prior_information * (x - prior_mean);
+    g.noalias() += Jw.transpose() * rw;
     if (r.iterations == 0) {
       const Eigen::SelfAdjointEigenSolver<Mat> eig(H);
       Mat V = eig.eigenvectors();
