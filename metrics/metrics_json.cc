@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "metrics/metrics_keys.h"
+
 namespace nodlab::metrics {
 namespace {
 
@@ -12,40 +14,41 @@ nlohmann::json Optional(const std::optional<double>& v) {
 nlohmann::json SegmentsJson(const std::vector<SegmentError>& segments) {
   nlohmann::json rows = nlohmann::json::array();
   for (const SegmentError& s : segments) {
-    rows.push_back({{"length_m", s.length_m},
-                    {"trans_pct", s.trans_pct},
-                    {"rot_deg_per_m", s.rot_deg_per_m},
-                    {"count", s.count}});
+    rows.push_back({{keys::kSegmentLengthM, s.length_m},
+                    {keys::kSegmentTransPct, s.trans_pct},
+                    {keys::kSegmentRotDegPerM, s.rot_deg_per_m},
+                    {keys::kSegmentCount, s.count}});
   }
   return rows;
 }
 
 void AddFlight(const FlightFigures& f, nlohmann::json* j) {
-  (*j)["max_speed_mps"] = f.max_speed_mps;
-  (*j)["max_turn_rate_radps"] = f.max_turn_rate_radps;
+  (*j)[keys::kMaxSpeedMps] = f.max_speed_mps;
+  (*j)[keys::kMaxTurnRateRadps] = f.max_turn_rate_radps;
 }
 
 }  // namespace
 
 nlohmann::json TrajectoryMetricsJson(const TrajectoryMetrics& m) {
   nlohmann::json j = {
-      {"environment", m.environment},
-      {"matched_poses", m.matched_poses},
-      {"t_start_s", m.t_start_s},
-      {"t_end_s", m.t_end_s},
-      {"path_length_m", m.path_length_m},
-      {"end_error_m", m.end_error_m},
-      {"loop_closure_drift_pct", Optional(m.loop_closure_drift_pct)},
-      {"drift_target_pct", m.drift_target_pct},
-      {"pass", m.pass},
-      {"ate_rmse_m", m.ate_rmse_m},
-      {"ate_rmse_aligned_m", m.ate_rmse_aligned_m},
-      {"rpe_trans_pct", Optional(m.rpe_trans_pct)},
-      {"rpe_rot_deg_per_m", Optional(m.rpe_rot_deg_per_m)},
-      {"yaw_drift_deg", m.yaw_drift_deg},
-      {"segments", SegmentsJson(m.segments)},
-      {"error_vs_distance",
-       {{"distance_m", m.error_vs_distance.distance_m}, {"error_m", m.error_vs_distance.error_m}}},
+      {keys::kEnvironment, m.environment},
+      {keys::kMatchedPoses, m.matched_poses},
+      {keys::kTStartS, m.t_start_s},
+      {keys::kTEndS, m.t_end_s},
+      {keys::kPathLengthM, m.path_length_m},
+      {keys::kEndErrorM, m.end_error_m},
+      {keys::kLoopClosureDriftPct, Optional(m.loop_closure_drift_pct)},
+      {keys::kDriftTargetPct, m.drift_target_pct},
+      {keys::kPass, m.pass},
+      {keys::kAteRmseM, m.ate_rmse_m},
+      {keys::kAteRmseAlignedM, m.ate_rmse_aligned_m},
+      {keys::kRpeTransPct, Optional(m.rpe_trans_pct)},
+      {keys::kRpeRotDegPerM, Optional(m.rpe_rot_deg_per_m)},
+      {keys::kYawDriftDeg, m.yaw_drift_deg},
+      {keys::kSegments, SegmentsJson(m.segments)},
+      {keys::kErrorVsDistance,
+       {{keys::kDistanceM, m.error_vs_distance.distance_m},
+        {keys::kErrorM, m.error_vs_distance.error_m}}},
   };
   AddFlight(m.flight, &j);
   return j;
@@ -60,24 +63,24 @@ nlohmann::json RunMetricsJson(const RunMetrics& m) {
     for (auto& item : j.items()) item.value() = nullptr;
     if (m.flight) AddFlight(*m.flight, &j);
   }
-  j["environment"] = m.environment;
-  j["drift_target_pct"] = m.drift_target_pct;
-  j["map_error_mean_m"] = Optional(m.map.map_error_mean_m);
-  j["map_error_p95_m"] = Optional(m.map.map_error_p95_m);
-  j["octomap_precision"] = Optional(m.map.octomap_precision);
-  j["octomap_recall"] = Optional(m.map.octomap_recall);
-  j["sim_time_s"] = m.cost.sim_time_s;
-  j["wall_time_s"] = m.cost.wall_time_s;
-  j["realtime_factor"] = m.cost.realtime_factor;
-  j["slam_cpu_s"] = Optional(m.cost.slam_cpu_s);
-  j["peak_rss_mb"] = m.cost.peak_rss_mb;
+  j[keys::kEnvironment] = m.environment;
+  j[keys::kDriftTargetPct] = m.drift_target_pct;
+  j[keys::kMapErrorMeanM] = Optional(m.map.map_error_mean_m);
+  j[keys::kMapErrorP95M] = Optional(m.map.map_error_p95_m);
+  j[keys::kOctomapPrecision] = Optional(m.map.octomap_precision);
+  j[keys::kOctomapRecall] = Optional(m.map.octomap_recall);
+  j[keys::kSimTimeS] = m.cost.sim_time_s;
+  j[keys::kWallTimeS] = m.cost.wall_time_s;
+  j[keys::kRealtimeFactor] = m.cost.realtime_factor;
+  j[keys::kSlamCpuS] = Optional(m.cost.slam_cpu_s);
+  j[keys::kPeakRssMb] = m.cost.peak_rss_mb;
   return j;
 }
 
 const std::vector<std::string>& RunCostVaryingKeys() {
-  static const std::vector<std::string> keys = {"wall_time_s", "realtime_factor", "slam_cpu_s",
-                                                "peak_rss_mb"};
-  return keys;
+  static const std::vector<std::string> varying = {keys::kWallTimeS, keys::kRealtimeFactor,
+                                                   keys::kSlamCpuS, keys::kPeakRssMb};
+  return varying;
 }
 
 }  // namespace nodlab::metrics

@@ -257,6 +257,21 @@ TEST_CASE("without SLAM outputs or metrics.json the report still renders, saying
   CHECK(Count(html, "<td class=\"value na\">not available</td>") >= 12);
 }
 
+TEST_CASE("an empty estimate.tum (a run stopped before its first estimate) draws the truth alone") {
+  test::TempDir run;
+  WriteFixtureRun(run, true);
+  const test::CliResult full = test::RunNodlab({"report", run.path(), "--out", run.File("a.html")});
+  REQUIRE(full.exit_code == 0);
+  CHECK_THAT(test::ReadFile(run.File("a.html")), Contains("LOAM estimate"));
+  run.Write("estimate.tum", "");
+  const test::CliResult result = test::RunNodlab({"report", run.path()});
+  INFO(result.err);
+  REQUIRE(result.exit_code == 0);
+  const std::string html = test::ReadFile(run.File("report.html"));
+  CHECK(html.find("LOAM estimate") == std::string::npos);
+  CHECK_THAT(html, Contains("<div class=\"verdict pass\">PASS</div>"));  // metrics.json still read
+}
+
 TEST_CASE("a missing folder or required file, or a malformed one, is one line and exit code 2") {
   test::TempDir run;
   const test::CliResult no_dir = test::RunNodlab({"report", run.File("nowhere")});
@@ -287,8 +302,8 @@ TEST_CASE("a missing folder or required file, or a malformed one, is one line an
   run.Write("estimate.tum", "0 1 2 3 0 0 0 1\n0.25 1 2\n");
   const test::CliResult bad_tum = test::RunNodlab({"report", run.path()});
   CHECK(bad_tum.exit_code == 2);
-  CHECK(bad_tum.err ==
-        "nodlab: " + run.File("estimate.tum") + ":2: expected 't x y z qx qy qz qw'\n");
+  CHECK(bad_tum.err == "nodlab: " + run.File("estimate.tum") +
+                           ":2: expected 8 numbers (t x y z qx qy qz qw), found 3\n");
   CHECK(!fs::exists(run.File("report.html")));
 }
 

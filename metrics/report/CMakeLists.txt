@@ -18,8 +18,10 @@ add_library(nodlab_report
   scene_render.cc
   summary_table.cc)
 nodlab_target_options(nodlab_report)
+# nodlab_metrics public: run_folder.h holds its poses (metrics/trajectory.h); the TUM files are
+# read and metrics.json's keys named by it.
 target_link_libraries(nodlab_report
-  PUBLIC Eigen3::Eigen mujoco::mujoco
+  PUBLIC nodlab_metrics Eigen3::Eigen mujoco::mujoco
   PRIVATE nodlab_scenario nodlab_sim nlohmann_json::nlohmann_json ${PCL_LIBRARIES}
           PkgConfig::OSMESA PkgConfig::STB)
 target_include_directories(nodlab_report PRIVATE ${PCL_INCLUDE_DIRS})

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "metrics/metrics_keys.h"
 #include "metrics/report/gnuplot_figure.h"
 
 namespace nodlab::metrics::report {
@@ -37,7 +38,7 @@ void DrawPanel(GnuplotFigure& figure, int value_column, const std::string& ylabe
 
 FigureResult ErrorVsDistanceFigure(const RunMetrics& m) {
   if (m.distance_m.empty()) {
-    return FigureResult::Unavailable(WithoutMetrics(m) + "error_vs_distance");
+    return FigureResult::Unavailable(WithoutMetrics(m) + keys::kErrorVsDistance);
   }
   GnuplotFigure figure;
   DataTable curve(2);
@@ -51,7 +52,7 @@ FigureResult ErrorVsDistanceFigure(const RunMetrics& m) {
   figure.Command("set yrange [0:*]");
   std::string plots = "$ERROR using 1:2 with lines lw 2 lc rgb '" + std::string(kEstimateColour) +
                       "' title '|estimate - ground truth|'";
-  if (const std::optional<double> target = m.Get("drift_target_pct")) {
+  if (const std::optional<double> target = m.Get(keys::kDriftTargetPct)) {
     plots += ", x * " + Fixed(*target / 100.0, 6) + " with lines dt 2 lw 1.5 lc rgb '#c62828' " +
              "title 'drift target, " + Fixed(*target, 2) + " % of distance'";
   }
@@ -60,7 +61,7 @@ FigureResult ErrorVsDistanceFigure(const RunMetrics& m) {
 }
 
 FigureResult SegmentErrorFigure(const RunMetrics& m) {
-  if (m.segments.empty()) return FigureResult::Unavailable(WithoutMetrics(m) + "segments");
+  if (m.segments.empty()) return FigureResult::Unavailable(WithoutMetrics(m) + keys::kSegments);
   GnuplotFigure figure;
   DataTable segments(4);
   for (const SegmentError& s : m.segments) {
@@ -75,7 +76,7 @@ FigureResult SegmentErrorFigure(const RunMetrics& m) {
   figure.Command("set offsets graph 0.08, graph 0.08, graph 0.2, 0");
   figure.Command("set yrange [0:*]");
   std::string target_line;
-  if (const std::optional<double> target = m.Get("drift_target_pct")) {
+  if (const std::optional<double> target = m.Get(keys::kDriftTargetPct)) {
     target_line = ", " + Fixed(*target, 4) + " with lines dt 2 lw 1.5 lc rgb '#c62828' title " +
                   "'drift target, " + Fixed(*target, 2) + " %'";
   }

@@ -22,7 +22,7 @@ constexpr PlotMargins kColourBox{260.0, 110.0};
 
 double HighestFlightZ(const RunFolder& run) {
   double top = -1e30;
-  for (const TrajectoryPoint& p : run.ground_truth) top = std::max(top, p.p_world_m.z());
+  for (const StampedPose& p : run.ground_truth) top = std::max(top, p.p_world_m.z());
   return top;
 }
 

@@ -35,7 +35,7 @@ int EqualAspectHeightPx(const PlotRange& range, int width_px, const PlotMargins&
   return std::clamp(height, min_px, max_px);
 }
 
-std::vector<Eigen::Vector3d> ThinnedPath(const std::vector<TrajectoryPoint>& trajectory,
+std::vector<Eigen::Vector3d> ThinnedPath(const std::vector<StampedPose>& trajectory,
                                          double min_step_m) {
   std::vector<Eigen::Vector3d> path;
   for (size_t i = 0; i < trajectory.size(); ++i) {

@@ -41,7 +41,7 @@ int EqualAspectHeightPx(const PlotRange& range, int width_px, const PlotMargins&
 
 // The trajectory with points closer than min_step_m to the last kept one dropped (hovering and
 // in-place turns add nothing to a plot); the last point is always kept.
-std::vector<Eigen::Vector3d> ThinnedPath(const std::vector<TrajectoryPoint>& trajectory,
+std::vector<Eigen::Vector3d> ThinnedPath(const std::vector<StampedPose>& trajectory,
                                          double min_step_m);
 
 // A perceptually ordered palette (viridis' stops) for heights.

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <pcl/common/io.h>
 #include <pcl/console/print.h>
@@ -11,6 +10,10 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <nlohmann/json.hpp>
+
+#include "metrics/metrics_keys.h"
+#include "metrics/trajectory_error.h"
+#include "metrics/tum_trajectory.h"
 
 namespace nodlab::metrics::report {
 namespace {
@@ -52,28 +55,45 @@ RunMetrics ParseMetrics(const json& j, const std::string& path) {
   for (const auto& [key, value] : j.items()) {
     if (value.is_number()) m.values[key] = value.get<double>();
   }
-  if (j.contains("pass") && j["pass"].is_boolean()) m.pass = j["pass"].get<bool>();
-  if (j.contains("environment") && j["environment"].is_string()) {
-    m.environment = j["environment"].get<std::string>();
+  if (j.contains(keys::kPass) && j[keys::kPass].is_boolean()) m.pass = j[keys::kPass].get<bool>();
+  if (j.contains(keys::kEnvironment) && j[keys::kEnvironment].is_string()) {
+    m.environment = j[keys::kEnvironment].get<std::string>();
   }
-  if (j.contains("segments") && j["segments"].is_array()) {
-    for (const json& s : j["segments"]) {
-      const std::optional<double> length = s.is_object() ? NumberAt(s, "length_m") : std::nullopt;
-      if (!length) throw ReportInputError(path + ": segments: each needs a number length_m");
-      m.segments.push_back(
-          {*length, NumberAt(s, "trans_pct"), NumberAt(s, "rot_deg_per_m"), NumberAt(s, "count")});
+  if (j.contains(keys::kSegments) && j[keys::kSegments].is_array()) {
+    for (const json& s : j[keys::kSegments]) {
+      const std::optional<double> length =
+          s.is_object() ? NumberAt(s, keys::kSegmentLengthM) : std::nullopt;
+      if (!length) {
+        throw ReportInputError(path + ": " + keys::kSegments + ": each needs a number " +
+                               keys::kSegmentLengthM);
+      }
+      m.segments.push_back({*length, NumberAt(s, keys::kSegmentTransPct),
+                            NumberAt(s, keys::kSegmentRotDegPerM),
+                            NumberAt(s, keys::kSegmentCount)});
     }
   }
-  const auto curve = j.find("error_vs_distance");
-  if (curve != j.end() && curve->is_object() && curve->contains("distance_m") &&
-      curve->contains("error_m")) {
-    m.distance_m = Numbers((*curve)["distance_m"], path + ": error_vs_distance.distance_m");
-    m.error_m = Numbers((*curve)["error_m"], path + ": error_vs_distance.error_m");
+  const auto curve = j.find(keys::kErrorVsDistance);
+  if (curve != j.end() && curve->is_object() && curve->contains(keys::kDistanceM) &&
+      curve->contains(keys::kErrorM)) {
+    const std::string where = path + ": " + keys::kErrorVsDistance;
+    m.distance_m = Numbers((*curve)[keys::kDistanceM], where + "." + keys::kDistanceM);
+    m.error_m = Numbers((*curve)[keys::kErrorM], where + "." + keys::kErrorM);
     if (m.distance_m.size() != m.error_m.size()) {
-      throw ReportInputError(path + ": error_vs_distance: distance_m and error_m differ in length");
+      throw ReportInputError(where + ": " + keys::kDistanceM + " and " + keys::kErrorM +
+                             " differ in length");
     }
   }
   return m;
+}
+
+// The poses of a TUM file, read as `nodlab metrics` reads them; its one-line error in the report's
+// type.
+std::vector<StampedPose> ReadPoses(const fs::path& path) {
+  try {
+    return ReadTum(path.string()).poses;
+  } catch (const TrajectoryError& e) {
+    throw ReportInputError(e.what());
+  }
 }
 
 std::vector<Eigen::Vector3f> ReadPcd(const std::string& path) {
@@ -106,26 +126,6 @@ std::optional<double> RunMetrics::Get(const std::string& key) const {
   return it->second;
 }
 
-std::vector<TrajectoryPoint> ReadTumPositions(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ReportInputError(path + ": cannot be read");
-  std::vector<TrajectoryPoint> points;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream row(line);
-    TrajectoryPoint p;
-    double q[4];
-    if (!(row >> p.t_s >> p.p_world_m.x() >> p.p_world_m.y() >> p.p_world_m.z() >> q[0] >> q[1] >>
-          q[2] >> q[3])) {
-      throw ReportInputError(path + ":" + std::to_string(number) +
-                             ": expected 't x y z qx qy qz qw'");
-    }
-    points.push_back(p);
-  }
-  return points;
-}
-
 RunFolder LoadRunFolder(const std::string& dir) {
   const fs::path root(dir);
   if (!fs::is_directory(root)) throw ReportInputError(dir + ": no such run folder");
@@ -138,12 +138,11 @@ RunFolder LoadRunFolder(const std::string& dir) {
   run.dir = dir;
   run.name = fs::weakly_canonical(root).filename().string();
   run.scenario_yaml_path = (root / "scenario.yaml").string();
-  run.ground_truth = ReadTumPositions((root / "ground_truth.tum").string());
-  if (run.ground_truth.empty()) {
-    throw ReportInputError((root / "ground_truth.tum").string() + ": holds no pose");
-  }
-  if (fs::exists(root / "estimate.tum")) {
-    run.estimate = ReadTumPositions((root / "estimate.tum").string());
+  run.ground_truth = ReadPoses(root / "ground_truth.tum");
+  // A run stopped before its first estimate reached the disk leaves estimate.tum empty: the
+  // report then shows the truth alone, as without the file.
+  if (fs::exists(root / "estimate.tum") && fs::file_size(root / "estimate.tum") > 0) {
+    run.estimate = ReadPoses(root / "estimate.tum");
   }
   if (fs::exists(root / "map.pcd")) {
     run.map_points_world = ReadPcd((root / "map.pcd").string());

@@ -11,17 +11,14 @@
 
 #include <Eigen/Core>
 
+#include "metrics/trajectory.h"
+
 namespace nodlab::metrics::report {
 
 // A required file is missing or a file is malformed; the message names the file.
 class ReportInputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
-};
-
-struct TrajectoryPoint {
-  double t_s = 0.0;
-  Eigen::Vector3d p_world_m = Eigen::Vector3d::Zero();
 };
 
 struct SegmentError {
@@ -46,8 +43,8 @@ struct RunFolder {
   std::string dir;
   std::string name;  // the folder's own name: runs/<scenario name> unless --out chose another
   std::string scenario_yaml_path;
-  std::vector<TrajectoryPoint> ground_truth;
-  std::vector<TrajectoryPoint> estimate;          // empty without estimate.tum
+  std::vector<StampedPose> ground_truth;
+  std::vector<StampedPose> estimate;              // empty without estimate.tum
   std::vector<Eigen::Vector3f> map_points_world;  // empty without map.pcd
   bool has_map = false;
   RunMetrics metrics;
@@ -56,11 +53,8 @@ struct RunFolder {
 };
 
 // Throws ReportInputError naming the folder or file when the folder, ground_truth.tum or
-// scenario.yaml is missing, or when a file present is malformed.
+// scenario.yaml is missing, or when a file present is malformed (a TUM file: ReadTum's message,
+// naming the file and line).
 RunFolder LoadRunFolder(const std::string& dir);
-
-// Reads a TUM trajectory ("t x y z qx qy qz qw" per line); throws ReportInputError naming the
-// file and line on a malformed line.
-std::vector<TrajectoryPoint> ReadTumPositions(const std::string& path);
 
 }  // namespace nodlab::metrics::report
