@@ -6,6 +6,7 @@ target_link_libraries(nodlab_sensor_types INTERFACE Eigen3::Eigen)
 
 # The simulated sensors: Embree ray casting of the UTM-30LX, the servo encoder and the IMU.
 add_library(nodlab_sensors
+  embree_scene.cc
   geom_closest.cc
   geom_intersect.cc
   imu_model.cc

@@ -9,9 +9,9 @@
 #include <embree3/rtcore.h>
 #include <Eigen/Geometry>
 
+#include "sensors/embree_scene.h"
 #include "sensors/geom_intersect.h"
 #include "sensors/scene_geometry.h"
-#include "sim/sim_error.h"
 
 namespace nodlab::sensors {
 
@@ -25,21 +25,6 @@ std::optional<LocalHit> CastAnalytic(const AnalyticGeom& g, const Vector3d& o, c
       IntersectShape(g.shape, g.size, g.R.transpose() * (o - g.p), g.R.transpose() * d);
   if (hit) hit->normal = g.R * hit->normal;
   return hit;
-}
-
-void BoundsCallback(const RTCBoundsFunctionArguments* args) {
-  const auto* g = static_cast<const AnalyticGeom*>(args->geometryUserPtr);
-  const Vector3d half = g->R.cwiseAbs() * ShapeHalfExtents(g->shape, g->size, kPlaneFarM);
-  const Vector3d lo = g->p - half;
-  const Vector3d hi = g->p + half;
-  RTCBounds* b = args->bounds_o;
-  // Widened by a float ulp so rounding never cuts a surface off.
-  b->lower_x = std::nextafter(static_cast<float>(lo.x()), -INFINITY);
-  b->lower_y = std::nextafter(static_cast<float>(lo.y()), -INFINITY);
-  b->lower_z = std::nextafter(static_cast<float>(lo.z()), -INFINITY);
-  b->upper_x = std::nextafter(static_cast<float>(hi.x()), INFINITY);
-  b->upper_y = std::nextafter(static_cast<float>(hi.y()), INFINITY);
-  b->upper_z = std::nextafter(static_cast<float>(hi.z()), INFINITY);
 }
 
 // Called for single rays and for packets; each valid lane is intersected in double precision.
@@ -66,85 +51,42 @@ void IntersectCallback(const RTCIntersectFunctionNArguments* args) {
   }
 }
 
+std::vector<Vector3d> FaceNormals(const SceneGeometry& g) {
+  std::vector<Vector3d> normals;
+  normals.reserve(g.faces.size());
+  for (const Eigen::Vector3i& f : g.faces) {
+    normals.push_back(
+        (g.verts[f[1]] - g.verts[f[0]]).cross(g.verts[f[2]] - g.verts[f[0]]).normalized());
+  }
+  return normals;
+}
+
 }  // namespace
 
 struct RayScene::Impl {
-  RTCDevice device = nullptr;
-  RTCScene scene = nullptr;
   SceneGeometry geometry;             // its analytic geoms are Embree's user data: never resized
   std::vector<Vector3d> face_normal;  // unit, from the double vertices
-  unsigned triangle_geom_id = RTC_INVALID_GEOMETRY_ID;
-  // Indexed by Embree geometry id; null for the triangle geometry.
-  std::vector<const AnalyticGeom*> analytic;
+  EmbreeScene embree;
 
-  explicit Impl(SceneGeometry g) : geometry(std::move(g)) {
-    device = rtcNewDevice("threads=1");
-    if (!device) throw sim::SimError("Embree: cannot create a device");
-    scene = rtcNewScene(device);
-    rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
-    for (const AnalyticGeom& a : geometry.analytic) AttachAnalytic(&a);
-    AttachTriangles();
-    rtcCommitScene(scene);
-  }
-  ~Impl() {
-    if (scene) rtcReleaseScene(scene);
-    if (device) rtcReleaseDevice(device);
-  }
+  explicit Impl(SceneGeometry g)
+      : geometry(std::move(g)),
+        face_normal(FaceNormals(geometry)),
+        embree(geometry, RTC_SCENE_FLAG_ROBUST, IntersectCallback) {}
 
-  void AttachAnalytic(const AnalyticGeom* g);
-  void AttachTriangles();
   RayHit Refine(unsigned geom_id, unsigned prim_id, float tfar, const Vector3d& Ng,
                 const Vector3d& o, const Vector3d& d) const;
 };
-
-void RayScene::Impl::AttachAnalytic(const AnalyticGeom* g) {
-  RTCGeometry eg = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
-  rtcSetGeometryUserPrimitiveCount(eg, 1);
-  rtcSetGeometryUserData(eg, const_cast<AnalyticGeom*>(g));
-  rtcSetGeometryBoundsFunction(eg, BoundsCallback, nullptr);
-  rtcSetGeometryIntersectFunction(eg, IntersectCallback);
-  rtcCommitGeometry(eg);
-  const unsigned id = rtcAttachGeometry(scene, eg);
-  rtcReleaseGeometry(eg);
-  if (analytic.size() <= id) analytic.resize(id + 1, nullptr);
-  analytic[id] = g;
-}
-
-void RayScene::Impl::AttachTriangles() {
-  const std::vector<Vector3d>& verts = geometry.verts;
-  const std::vector<Eigen::Vector3i>& faces = geometry.faces;
-  for (const Eigen::Vector3i& f : faces) {
-    face_normal.push_back(
-        (verts[f[1]] - verts[f[0]]).cross(verts[f[2]] - verts[f[0]]).normalized());
-  }
-  if (faces.empty()) return;
-  RTCGeometry eg = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(
-      eg, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), verts.size()));
-  for (size_t i = 0; i < verts.size(); ++i) {
-    for (int k = 0; k < 3; ++k) vb[3 * i + k] = static_cast<float>(verts[i][k]);
-  }
-  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-      eg, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), faces.size()));
-  for (size_t i = 0; i < faces.size(); ++i) {
-    for (int k = 0; k < 3; ++k) ib[3 * i + k] = static_cast<unsigned>(faces[i][k]);
-  }
-  rtcCommitGeometry(eg);
-  triangle_geom_id = rtcAttachGeometry(scene, eg);
-  rtcReleaseGeometry(eg);
-}
 
 // Embree decided which primitive is first (in float); the distance and normal are recomputed in
 // double from the primitive itself.
 RayHit RayScene::Impl::Refine(unsigned geom_id, unsigned prim_id, float tfar, const Vector3d& Ng,
                               const Vector3d& o, const Vector3d& d) const {
-  if (geom_id == triangle_geom_id) {
+  if (geom_id == embree.triangle_geom_id()) {
     const Vector3d& n = face_normal[prim_id];
     const Vector3d& a = geometry.verts[geometry.faces[prim_id][0]];
     return RayHit{(a - o).dot(n) / d.dot(n), geometry.face_geom[prim_id], n};
   }
-  const AnalyticGeom& g = *analytic[geom_id];
+  const AnalyticGeom& g = embree.analytic(geom_id);
   if (const std::optional<LocalHit> hit = CastAnalytic(g, o, d)) {
     return RayHit{hit->distance, g.geom_id, hit->normal};
   }
@@ -193,7 +135,7 @@ std::optional<RayHit> RayScene::Cast(const Vector3d& origin, const Vector3d& dir
   SetRay(origin, dir, min_range_m, max_range_m, reinterpret_cast<RTCRayN*>(&rh.ray), 1, 0);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(impl_->scene, &context, &rh);
+  rtcIntersect1(impl_->embree.scene(), &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   const RayHit hit = impl_->Refine(rh.hit.geomID, rh.hit.primID, rh.ray.tfar,
                                    Vector3d(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z), origin, dir);
@@ -219,7 +161,7 @@ void RayScene::CastBatch(const Vector3d* origins, const Vector3d* dirs, const do
       packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
       packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
     }
-    rtcIntersect16(valid, impl_->scene, &context, &packet);
+    rtcIntersect16(valid, impl_->embree.scene(), &context, &packet);
     for (unsigned i = 0; i < lanes; ++i) {
       const int k = first + static_cast<int>(i);
       hits[k].reset();

@@ -7,9 +7,9 @@
 #include <embree3/rtcore.h>
 #include <Eigen/Geometry>
 
+#include "sensors/embree_scene.h"
 #include "sensors/geom_closest.h"
 #include "sensors/scene_geometry.h"
-#include "sim/sim_error.h"
 
 namespace nodlab::sensors {
 
@@ -20,20 +20,6 @@ namespace {
 // Embree tests its float bounds against the query sphere at a float position: the radius is
 // widened by this so rounding never drops a candidate (float's ulp is 8 um at 100 m).
 double Widened(double radius_m) { return radius_m * (1.0 + 1e-5) + 1e-4; }
-
-void BoundsCallback(const RTCBoundsFunctionArguments* args) {
-  const auto* g = static_cast<const AnalyticGeom*>(args->geometryUserPtr);
-  const Vector3d half = g->R.cwiseAbs() * ShapeHalfExtents(g->shape, g->size, kPlaneFarM);
-  const Vector3d lo = g->p - half;
-  const Vector3d hi = g->p + half;
-  RTCBounds* b = args->bounds_o;
-  b->lower_x = std::nextafter(static_cast<float>(lo.x()), -INFINITY);
-  b->lower_y = std::nextafter(static_cast<float>(lo.y()), -INFINITY);
-  b->lower_z = std::nextafter(static_cast<float>(lo.z()), -INFINITY);
-  b->upper_x = std::nextafter(static_cast<float>(hi.x()), INFINITY);
-  b->upper_y = std::nextafter(static_cast<float>(hi.y()), INFINITY);
-  b->upper_z = std::nextafter(static_cast<float>(hi.z()), INFINITY);
-}
 
 // A plane geom as its rectangle (unbounded sides cut at kPlaneFarM), two triangles.
 void PlaneTriangles(const AnalyticGeom& g, SceneGeometry* out) {
@@ -48,25 +34,9 @@ void PlaneTriangles(const AnalyticGeom& g, SceneGeometry* out) {
   out->face_geom.insert(out->face_geom.end(), 2, g.geom_id);
 }
 
-}  // namespace
-
-struct SurfaceDistance::Impl {
-  RTCDevice device = nullptr;
-  RTCScene scene = nullptr;
-  SceneGeometry geometry;  // planes moved to the triangles; the rest is Embree's user data
-  unsigned triangle_geom_id = RTC_INVALID_GEOMETRY_ID;
-  std::vector<const AnalyticGeom*> analytic;  // by Embree geometry id; null for the triangles
-
-  explicit Impl(SceneGeometry g);
-  ~Impl() {
-    if (scene) rtcReleaseScene(scene);
-    if (device) rtcReleaseDevice(device);
-  }
-  void AttachAnalytic(const AnalyticGeom* g);
-  void AttachTriangles();
-};
-
-SurfaceDistance::Impl::Impl(SceneGeometry g) {
+// The geometry with its planes as rectangles (so Embree's point query sees them as triangles), the
+// other analytic geoms kept in order.
+SceneGeometry WithPlanesAsTriangles(SceneGeometry g) {
   std::vector<AnalyticGeom> curved;
   for (const AnalyticGeom& a : g.analytic) {
     if (a.shape == Shape::kPlane) {
@@ -76,47 +46,19 @@ SurfaceDistance::Impl::Impl(SceneGeometry g) {
     }
   }
   g.analytic = std::move(curved);
-  geometry = std::move(g);
-  device = rtcNewDevice("threads=1");
-  if (!device) throw sim::SimError("Embree: cannot create a device");
-  scene = rtcNewScene(device);
-  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
-  for (const AnalyticGeom& a : geometry.analytic) AttachAnalytic(&a);
-  AttachTriangles();
-  rtcCommitScene(scene);
+  return g;
 }
 
-void SurfaceDistance::Impl::AttachAnalytic(const AnalyticGeom* g) {
-  RTCGeometry eg = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
-  rtcSetGeometryUserPrimitiveCount(eg, 1);
-  rtcSetGeometryUserData(eg, const_cast<AnalyticGeom*>(g));
-  rtcSetGeometryBoundsFunction(eg, BoundsCallback, nullptr);
-  rtcCommitGeometry(eg);
-  const unsigned id = rtcAttachGeometry(scene, eg);
-  rtcReleaseGeometry(eg);
-  if (analytic.size() <= id) analytic.resize(id + 1, nullptr);
-  analytic[id] = g;
-}
+}  // namespace
 
-void SurfaceDistance::Impl::AttachTriangles() {
-  const std::vector<Vector3d>& verts = geometry.verts;
-  const std::vector<Eigen::Vector3i>& faces = geometry.faces;
-  if (faces.empty()) return;
-  RTCGeometry eg = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(
-      eg, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), verts.size()));
-  for (size_t i = 0; i < verts.size(); ++i) {
-    for (int k = 0; k < 3; ++k) vb[3 * i + k] = static_cast<float>(verts[i][k]);
-  }
-  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-      eg, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), faces.size()));
-  for (size_t i = 0; i < faces.size(); ++i) {
-    for (int k = 0; k < 3; ++k) ib[3 * i + k] = static_cast<unsigned>(faces[i][k]);
-  }
-  rtcCommitGeometry(eg);
-  triangle_geom_id = rtcAttachGeometry(scene, eg);
-  rtcReleaseGeometry(eg);
-}
+struct SurfaceDistance::Impl {
+  SceneGeometry geometry;  // planes moved to the triangles; the rest is Embree's user data
+  EmbreeScene embree;
+
+  explicit Impl(SceneGeometry g)
+      : geometry(WithPlanesAsTriangles(std::move(g))),
+        embree(geometry, RTC_SCENE_FLAG_NONE, nullptr) {}
+};
 
 namespace {
 
@@ -136,7 +78,7 @@ bool QueryCallback(RTCPointQueryFunctionArguments* args) {
   if (q->meets) return false;
   Vector3d closest = Vector3d::Zero();
   int geom_id = -1;
-  if (args->geomID == s.triangle_geom_id) {
+  if (args->geomID == s.embree.triangle_geom_id()) {
     const Eigen::Vector3i& f = s.geometry.faces[args->primID];
     const Vector3d& a = s.geometry.verts[f[0]];
     const Vector3d& b = s.geometry.verts[f[1]];
@@ -148,7 +90,7 @@ bool QueryCallback(RTCPointQueryFunctionArguments* args) {
       closest = ClosestOnTriangle(a, b, c, q->p);
     }
   } else {
-    const AnalyticGeom& g = *s.analytic[args->geomID];
+    const AnalyticGeom& g = s.embree.analytic(args->geomID);
     geom_id = g.geom_id;
     closest = g.R * ClosestOnShape(g.shape, g.size, g.R.transpose() * (q->p - g.p)) + g.p;
     if (q->half_edge_m > 0.0) {
@@ -180,7 +122,7 @@ void RunQuery(const SurfaceDistance::Impl& s, double radius_m, Query* q) {
   query.time = 0.0f;
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
-  rtcPointQuery(s.scene, &query, &context, QueryCallback, q);
+  rtcPointQuery(s.embree.scene(), &query, &context, QueryCallback, q);
 }
 
 }  // namespace
