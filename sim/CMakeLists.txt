@@ -5,6 +5,7 @@ add_library(nodlab_sim
   flight_controller.cc
   rotor_mixer.cc
   route_check.cc
+  scratch_dir.cc
   servo_motor.cc
   simulation.cc
   trajectory.cc

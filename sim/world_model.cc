@@ -3,12 +3,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
-#include <system_error>
 
 #include <tinyxml2.h>
 
+#include "sim/scratch_dir.h"
 #include "sim/sim_error.h"
 
 namespace nodlab::sim {
@@ -85,24 +86,6 @@ void WriteFile(const fs::path& path, const std::string& text) {
   if (!out) throw SimError(path.string() + ": cannot write the generated model");
 }
 
-// A private temporary directory, removed when the load is done.
-class ScratchDir {
- public:
-  ScratchDir() {
-    std::string tmpl = (fs::temp_directory_path() / "nodlab-model-XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) throw SimError("cannot create a temporary directory for the model");
-    path_ = tmpl;
-  }
-  ~ScratchDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
 void ParseFile(const std::string& path, const char* what, XMLDocument* doc) {
   if (!fs::is_regular_file(path))
     throw SimError(std::string(what) + " '" + path + "': no such file");
@@ -145,17 +128,19 @@ WorldModel WorldModel::Load(const std::string& world_path, const std::string& ve
     RemoveElements(root, settings);
   }
 
-  ScratchDir scratch;
+  // The generated model files live only for the load.
+  const std::optional<ScratchDir> scratch = ScratchDir::Create("nodlab-model");
+  if (!scratch) throw SimError("cannot create a temporary directory for the model");
   tinyxml2::XMLPrinter world_text;
   doc.Print(&world_text);
-  WriteFile(scratch.path() / "world.xml", world_text.CStr());
+  WriteFile(scratch->path() / "world.xml", world_text.CStr());
   XMLDocument vehicle;
   ParseFile(fs::absolute(vehicle_path).string(), "vehicle model", &vehicle);
   SetServoAxis(fs::absolute(vehicle_path).string(), &vehicle, servo_axis);
   tinyxml2::XMLPrinter vehicle_text;
   vehicle.Print(&vehicle_text);
-  WriteFile(scratch.path() / "vehicle.xml", vehicle_text.CStr());
-  WriteFile(scratch.path() / "model.xml",
+  WriteFile(scratch->path() / "vehicle.xml", vehicle_text.CStr());
+  WriteFile(scratch->path() / "model.xml",
             "<mujoco model=\"nodlab\">\n  <compiler angle=\"radian\" meshdir=\"" + mesh_dir +
                 "\" texturedir=\"" + mesh_dir +
                 "\"/>\n  <include file=\"world.xml\"/>\n  <include file=\"vehicle.xml\"/>\n"
@@ -163,7 +148,7 @@ WorldModel WorldModel::Load(const std::string& world_path, const std::string& ve
 
   char error[1024] = "";
   mjModel* model =
-      mj_loadXML((scratch.path() / "model.xml").c_str(), nullptr, error, sizeof(error));
+      mj_loadXML((scratch->path() / "model.xml").c_str(), nullptr, error, sizeof(error));
   if (!model) {
     std::string message(error);
     for (char& ch : message) {

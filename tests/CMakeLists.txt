@@ -28,6 +28,7 @@ add_executable(nodlab_tests
   scan_cli_test.cc
   scan_timing_test.cc
   scene_render_test.cc
+  scratch_dir_test.cc
   sensor_export_test.cc
   sensor_rig_test.cc
   servo_motor_test.cc

@@ -8,36 +8,16 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
+
+#include "sim/scratch_dir.h"
 
 extern char** environ;
 
 namespace nodlab::metrics::report {
 namespace {
-
-namespace fs = std::filesystem;
-
-// A scratch folder for the script and gnuplot's output, removed with its contents.
-class ScratchDir {
- public:
-  ScratchDir() {
-    std::string pattern = (fs::temp_directory_path() / "nodlab-gnuplot-XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw GnuplotError("cannot create a temporary folder");
-    path_ = pattern;
-  }
-  ~ScratchDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  std::string File(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
 
 std::string ReadAll(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -137,8 +117,10 @@ void GnuplotFigure::Command(const std::string& line) { script_ += line + "\n"; }
 
 std::string GnuplotFigure::RenderSvg(int width_px, int height_px, const std::string& id_prefix,
                                      const std::string& program) const {
-  ScratchDir scratch;
-  const std::string script_path = scratch.File("figure.gp");
+  // The script and gnuplot's output, removed with the folder.
+  const std::optional<sim::ScratchDir> scratch = sim::ScratchDir::Create("nodlab-gnuplot");
+  if (!scratch) throw GnuplotError("cannot create a temporary folder");
+  const std::string script_path = scratch->File("figure.gp");
   {
     std::ofstream script(script_path, std::ios::binary);
     // No `mouse` option: the SVG carries no JavaScript. `dynamic` lets the page scale it.
@@ -148,7 +130,7 @@ std::string GnuplotFigure::RenderSvg(int width_px, int height_px, const std::str
            << script_ << "unset output\n";
     if (!script) throw GnuplotError(script_path + ": cannot write the gnuplot script");
   }
-  const std::string out = scratch.File("figure.svg"), err = scratch.File("stderr.txt");
+  const std::string out = scratch->File("figure.svg"), err = scratch->File("stderr.txt");
   const int status = Spawn(program, script_path, out, err);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     throw GnuplotError(program + " failed: " + FirstLine(ReadAll(err)));
