@@ -29,6 +29,7 @@ add_executable(nodlab_tests
   scan_timing_test.cc
   scenario_gates_test.cc
   scene_render_test.cc
+  scratch_dir_test.cc
   sensor_export_test.cc
   sensor_rig_test.cc
   servo_motor_test.cc
