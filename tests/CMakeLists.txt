@@ -16,6 +16,7 @@ add_executable(nodlab_tests
   gnuplot_figure_test.cc
   imu_compensator_test.cc
   imu_model_test.cc
+  kd_tree_test.cc
   local_map_test.cc
   loam_flight_test.cc
   metrics_cli_test.cc
@@ -39,6 +40,7 @@ add_executable(nodlab_tests
   trajectory_test.cc
   tum_trajectory_test.cc
   utm30lx_model_test.cc
+  voxel_map_test.cc
   vehicle_test.cc
   world_model_test.cc
 )

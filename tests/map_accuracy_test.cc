@@ -99,7 +99,7 @@ TEST_CASE("a surface on voxel faces counts in the voxels on both sides", "[map]"
   CHECK(s.occupied_on_surface == 4);
 }
 
-TEST_CASE("a run folder without maps scores nothing; an unreadable map is named", "[map]") {
+TEST_CASE("a run folder without maps scores nothing, and an unreadable map is named", "[map]") {
   test::TempDir dir;
   scenario::Scenario s;
   s.world = dir.Write("floor.xml", FloorWorld());

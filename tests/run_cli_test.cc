@@ -113,7 +113,7 @@ TEST_CASE("without SLAM metrics.json keeps the keys, the trajectory figures null
   CHECK_FALSE(fs::exists(dir.File("metrics.json.partial")));
 }
 
-TEST_CASE("ground_truth.tum holds the pose at 200 Hz; metrics.json agrees with nodlab metrics") {
+TEST_CASE("ground_truth.tum holds the pose at 200 Hz, and metrics.json agrees with nodlab metrics") {
   test::TempDir dir;
   REQUIRE(
       test::RunNodlab({"run", test::SourcePath("scenarios/room_turn.yaml"), "--out", dir.path()})
