@@ -81,26 +81,28 @@ Eigen::Matrix<double, N, 1> SolveRobustLm(
   LmReport r;
   Vec x = x0;
   double lambda = config.initial_lambda;
-  std::vector<double> res(count);
   Mat keep = Mat::Identity();  // projection onto the constrained directions
-  const auto cost = [&](const Vec& at, double c) {
-    double sum = 0.5 * (at - prior_mean).dot(prior_information * (at - prior_mean));
-    for (int i = 0; i < count; ++i) sum += robust_lm::Rho(residual(i, at, nullptr), c);
-    return sum;
-  };
-  // Rows of the Jacobian, then the same scaled by the square root of their weights: the normal
-  // equations come from one blocked product rather than an outer product per residual.
-  Eigen::Matrix<double, Eigen::Dynamic, N> J(count, N), Jw(count, N);
+  // Residuals and Jacobian rows at x, and at a trial step. A step that is taken brings its own
+  // evaluation along, so each iteration evaluates the residuals once, not twice.
+  std::vector<double> res(count), trial_res(count);
+  Eigen::Matrix<double, Eigen::Dynamic, N> J(count, N), trial_J(count, N), Jw(count, N);
   Eigen::VectorXd rw(count);
-  Row row;
-  for (r.iterations = 0; r.iterations < config.max_iterations && count > 0; ++r.iterations) {
-    // One pass gives the residuals (for the cut-off) and their Jacobians.
+  const auto evaluate = [&](const Vec& at, std::vector<double>* e,
+                            Eigen::Matrix<double, Eigen::Dynamic, N>* rows) {
+    Row row;
     for (int i = 0; i < count; ++i) {
-      res[i] = residual(i, x, &row);
-      J.row(i) = row;
+      (*e)[i] = residual(i, at, &row);
+      rows->row(i) = row;
     }
+  };
+  const auto prior_cost = [&](const Vec& at) {
+    return 0.5 * (at - prior_mean).dot(prior_information * (at - prior_mean));
+  };
+  if (count > 0) evaluate(x, &res, &J);
+  for (r.iterations = 0; r.iterations < config.max_iterations && count > 0; ++r.iterations) {
     const double c = robust_lm::CutOff(res, r.iterations, config);
-    double here = 0.5 * (x - prior_mean).dot(prior_information * (x - prior_mean));
+    // The normal equations from one blocked product of the rows scaled by sqrt(weight).
+    double here = prior_cost(x);
     for (int i = 0; i < count; ++i) {
       const double sw = std::sqrt(robust_lm::Weight(res[i], c));
       here += robust_lm::Rho(res[i], c);
@@ -125,8 +127,13 @@ Eigen::Matrix<double, N, 1> SolveRobustLm(
     Mat A = H;
     A.diagonal() += lambda * H.diagonal().cwiseMax(1e-9);
     const Vec step = keep * A.ldlt().solve(-g);
-    if (cost(x + step, c) <= here) {
+    evaluate(x + step, &trial_res, &trial_J);
+    double there = prior_cost(x + step);
+    for (int i = 0; i < count; ++i) there += robust_lm::Rho(trial_res[i], c);
+    if (there <= here) {
       x += step;
+      res.swap(trial_res);
+      J.swap(trial_J);
       lambda = std::max(lambda / 10.0, 1e-9);
       if (step.norm() < config.converged_step) {
         r.converged = true;
@@ -139,7 +146,6 @@ Eigen::Matrix<double, N, 1> SolveRobustLm(
       break;
     }
   }
-  for (int i = 0; i < count; ++i) res[i] = residual(i, x, nullptr);
   const double c = robust_lm::CutOff(res, r.iterations, config);
   double sum_w = 0.0, sum = 0.0;
   for (double e : res) {

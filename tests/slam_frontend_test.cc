@@ -132,6 +132,34 @@ TEST_CASE("scan lines place returns on the airframe frame and drop the airframe 
   CHECK(!slam::AssembleScanLine(late, track, mount, slam::AssemblyConfig{}).has_value());
 }
 
+TEST_CASE("scan lines on a nodding servo agree with the mount's own transform", "[slam]") {
+  // A tilted mount and a servo sweeping 60 degrees during the scan: each point must be where
+  // LidarMount::BodyFromLidar puts it at that step's interpolated angle.
+  sensors::LidarMount mount;
+  mount.T_body_hinge = Eigen::Translation3d(0.21, 0.06, -0.03) *
+                       Eigen::AngleAxisd(0.1, Eigen::Vector3d(0.3, 0.2, 1.0).normalized());
+  mount.T_hinge_lidar = Eigen::Translation3d(0.01, -0.02, 0.0235) *
+                        Eigen::AngleAxisd(-0.05, Eigen::Vector3d::UnitX());
+  mount.axis_hinge = Eigen::Vector3d(0.1, 1.0, 0.05).normalized();
+  slam::ServoTrack track(0.0);
+  for (int k = 0; k <= 10; ++k) track.Add({0.005 * k, static_cast<uint16_t>(400 + 20 * k)});
+  sensors::LidarScan scan;
+  scan.t_s = 0.01;
+  scan.range_m.assign(Utm30lx::kSteps, 3.0f);
+  scan.intensity.assign(Utm30lx::kSteps, 100u);
+  slam::AssemblyConfig config;
+  config.self_box_min_m.setConstant(1e3);  // nothing is airframe here
+  const auto line = slam::AssembleScanLine(scan, track, mount, config);
+  REQUIRE(line.has_value());
+  REQUIRE(line->points.size() == static_cast<size_t>(Utm30lx::kSteps));
+  for (const slam::ScanPoint& p : line->points) {
+    const double a = Utm30lx::StepAngleRad(p.step);
+    const Eigen::Vector3d expected = mount.BodyFromLidar(track.AngleAt(p.t_s)) *
+                                     Eigen::Vector3d(3.0 * std::cos(a), 3.0 * std::sin(a), 0.0);
+    CHECK((p.p_body - expected).norm() < 1e-12);
+  }
+}
+
 TEST_CASE("eq. (1) smoothness picks the corners of a box room as edges", "[slam]") {
   // A level scan from inside a 6 m x 4 m room, sensor at (0.5, 0.3): corners at known angles.
   slam::ScanLine line;
