@@ -79,7 +79,8 @@ double Residual(const Correspondence& c, const Vector6d& x, Row6* jacobian) {
   Eigen::RowVector3d grad;  // d(distance)/d(moved point)
   const double d = Distance(c, moved, &grad);
   if (jacobian) {
-    jacobian->head<3>() = grad * (-R * Hat(c.point) * Jr) * c.s;
+    // Row vector through the chain (not matrix products): grad (-R [p]x Jr) s.
+    jacobian->head<3>() = -c.s * (RowTimesHat(grad * R, c.point) * Jr);
     jacobian->tail<3>() = grad * c.s;
   }
   return d;
@@ -115,10 +116,10 @@ double SweepResidualWith(const Correspondence& c, const Vector12d& ex, const Sta
   Eigen::RowVector3d grad;
   const double d = Distance(c, moved, &grad);
   if (jacobian) {
-    jacobian->segment<3>(0) = grad * (-Re * Hat(y) * st.dRe);
+    jacobian->segment<3>(0) = -(RowTimesHat(grad * Re, y) * st.dRe);
     jacobian->segment<3>(3) = grad;
     const Eigen::RowVector3d grad_y = grad * Re;
-    jacobian->segment<3>(6) = grad_y * (-Rs * Hat(c.point) * Jrs) * c.s;
+    jacobian->segment<3>(6) = -c.s * (RowTimesHat(grad_y * Rs, c.point) * Jrs);
     jacobian->segment<3>(9) = grad_y * c.s;
   }
   return d;

@@ -15,6 +15,11 @@ inline Eigen::Matrix3d Hat(const Eigen::Vector3d& v) {
   return m;
 }
 
+// The row vector v^T [p]x, i.e. (v x p)^T: a Jacobian row through a rotated point's hat.
+inline Eigen::RowVector3d RowTimesHat(const Eigen::RowVector3d& v, const Eigen::Vector3d& p) {
+  return v.transpose().cross(p).transpose();
+}
+
 inline Eigen::Matrix3d Exp(const Eigen::Vector3d& w) {
   const double angle = w.norm();
   if (angle < 1e-12) return Eigen::Matrix3d::Identity() + Hat(w);
@@ -33,7 +38,8 @@ inline Eigen::Matrix3d RightJacobian(const Eigen::Vector3d& w) {
 inline void ExpAndRightJacobian(const Eigen::Vector3d& w, Eigen::Matrix3d* R, Eigen::Matrix3d* Jr) {
   const double a2 = w.squaredNorm();
   const Eigen::Matrix3d W = Hat(w);
-  const Eigen::Matrix3d W2 = W * W;
+  // [w]x^2 = w w^T - |w|^2 I, without the matrix product.
+  const Eigen::Matrix3d W2 = w * w.transpose() - a2 * Eigen::Matrix3d::Identity();
   if (a2 < 1e-12) {
     *R = Eigen::Matrix3d::Identity() + W + 0.5 * W2;
     *Jr = Eigen::Matrix3d::Identity() - 0.5 * W + W2 / 6.0;
