@@ -38,16 +38,17 @@ std::optional<LidarMapping::Nearby> LidarMapping::NeighboursOf(const LocalMap& m
   Nearby n;
   const int k = config_.neighbours;
   const double max = config_.max_neighbour_distance_m;
-  if (map.Nearest(p, k, max, &n.points, &n.squared_m2) < k) {
+  n.count = map.Nearest(p, k, max, n.points.data(), n.squared_m2.data());
+  if (n.count < k) {
     return std::nullopt;
   }
   // The covariance of the neighbours: its eigen-analysis tells a line from a plane.
   n.centroid.setZero();
-  for (const Eigen::Vector3d& q : n.points) n.centroid += q;
+  for (int i = 0; i < k; ++i) n.centroid += n.points[i];
   n.centroid /= k;
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const Eigen::Vector3d& q : n.points) {
-    const Eigen::Vector3d d = q - n.centroid;
+  for (int i = 0; i < k; ++i) {
+    const Eigen::Vector3d d = n.points[i] - n.centroid;
     cov += d * d.transpose();
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov / k);
@@ -70,8 +71,8 @@ bool LidarMapping::PlaneAt(const LocalMap& map, const Eigen::Vector3d& p, Corres
   const std::optional<Nearby> h = NeighboursOf(map, p);
   if (!h) return false;
   const Eigen::Vector3d normal = h->eigenvectors.col(0);
-  for (const Eigen::Vector3d& q : h->points) {
-    if (std::abs((q - h->centroid).dot(normal)) > config_.plane_max_offset_m) {
+  for (int i = 0; i < h->count; ++i) {
+    if (std::abs((h->points[i] - h->centroid).dot(normal)) > config_.plane_max_offset_m) {
       return false;
     }
   }

@@ -10,6 +10,7 @@
 // sweep joins the map, voxel-filtered (edges 5 cm, planes 10 cm) and bounded to a 500 m cube.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -102,8 +103,9 @@ class LidarMapping {
   Vector12d PriorMean(const MotionPrior& prior) const;
   Matrix12d PriorInformation(size_t correspondences, const MotionPrior& prior) const;
   struct Nearby {
-    std::vector<Eigen::Vector3d> points;
-    std::vector<double> squared_m2;
+    int count = 0;
+    std::array<Eigen::Vector3d, LocalMap::kMaxK> points;
+    std::array<double, LocalMap::kMaxK> squared_m2;
     Eigen::Vector3d centroid;
     Eigen::Vector3d eigenvalues;   // ascending
     Eigen::Matrix3d eigenvectors;  // columns, matching

@@ -23,29 +23,25 @@ void LocalMap::Update(const VoxelMap& map, const std::vector<Eigen::Vector3d>& a
 }
 
 int LocalMap::Nearest(const Eigen::Vector3d& q, int k, double max_distance_m,
-                      std::vector<Eigen::Vector3d>* points,
-                      std::vector<double>* squared_distances_m2) const {
-  points->clear();
-  squared_distances_m2->clear();
-  constexpr int kMax = 64;
-  k = std::min(k, kMax);
-  int base_found[kMax], recent_found[kMax];
-  double base_d2[kMax], recent_d2[kMax];
+                      Eigen::Vector3d* points, double* squared_distances_m2) const {
+  k = std::min(k, kMaxK);
+  int base_found[kMaxK], recent_found[kMaxK];
+  double base_d2[kMaxK], recent_d2[kMaxK];
   const double max_m2 = max_distance_m * max_distance_m;
   const int nb = base_.NearestWithin(q, k, max_m2, base_found, base_d2);
   const int nr = recent_.NearestWithin(q, k, max_m2, recent_found, recent_d2);
   // Merge the two nearest-first lists; on equal distance the base's point comes first.
-  int i = 0, j = 0;
-  while (static_cast<int>(points->size()) < k && (i < nb || j < nr)) {
+  int i = 0, j = 0, n = 0;
+  for (; n < k && (i < nb || j < nr); ++n) {
     if (j == nr || (i < nb && base_d2[i] <= recent_d2[j])) {
-      points->push_back(base_.points()[base_found[i]]);
-      squared_distances_m2->push_back(base_d2[i++]);
+      points[n] = base_.points()[base_found[i]];
+      squared_distances_m2[n] = base_d2[i++];
     } else {
-      points->push_back(recent_.points()[recent_found[j]]);
-      squared_distances_m2->push_back(recent_d2[j++]);
+      points[n] = recent_.points()[recent_found[j]];
+      squared_distances_m2[n] = recent_d2[j++];
     }
   }
-  return static_cast<int>(points->size());
+  return n;
 }
 
 }  // namespace nodlab::slam

@@ -37,11 +37,12 @@ class LocalMap {
   void Update(const VoxelMap& map, const std::vector<Eigen::Vector3d>& added,
               const Eigen::Vector3d& centre_world);
 
-  // Up to k (<= 64) nearest points within max_distance_m over both trees, nearest first, with
-  // their squared distances [m^2]. Safe to call from several threads at once.
-  int Nearest(const Eigen::Vector3d& q, int k, double max_distance_m,
-              std::vector<Eigen::Vector3d>* points,
-              std::vector<double>* squared_distances_m2) const;
+  // Up to k (<= kMaxK) nearest points within max_distance_m over both trees, nearest first, with
+  // their squared distances [m^2], into buffers of at least k entries. Safe to call from several
+  // threads at once.
+  int Nearest(const Eigen::Vector3d& q, int k, double max_distance_m, Eigen::Vector3d* points,
+              double* squared_distances_m2) const;
+  static constexpr int kMaxK = 64;
 
   size_t size() const { return base_.size() + recent_.size(); }
   int base_builds() const { return base_builds_; }

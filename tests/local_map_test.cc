@@ -80,10 +80,10 @@ TEST_CASE("the local map answers as brute force over the map, sweep after sweep"
     local.Update(map, kept, at);
     const std::vector<Eigen::Vector3d> all = map.AllPoints();
     REQUIRE(local.size() == all.size());  // every cube is within 30 m here
-    std::vector<Eigen::Vector3d> found;
-    std::vector<double> d2;
+    Eigen::Vector3d found[5];
+    double d2[5];
     for (const Eigen::Vector3d& q : RandomPoints(rng, at, 4.0, 50)) {
-      const int n = local.Nearest(q, 5, 0.5, &found, &d2);
+      const int n = local.Nearest(q, 5, 0.5, found, d2);
       const std::vector<double> truth = BruteForce(all, q, 5, 0.5);
       REQUIRE(n == static_cast<int>(truth.size()));
       for (int i = 0; i < n; ++i) {
@@ -106,12 +106,12 @@ TEST_CASE("the local map leaves out cubes far from the vehicle", "[slam]") {
   std::vector<Eigen::Vector3d> kept;
   map.Add({{1.0, 1.0, 1.0}, {101.0, 1.0, 1.0}}, &kept);
   local.Update(map, kept, Eigen::Vector3d::Zero());
-  std::vector<Eigen::Vector3d> found;
-  std::vector<double> d2;
-  CHECK(local.Nearest({100.0, 1.0, 1.0}, 1, 5.0, &found, &d2) == 0);
-  CHECK(local.Nearest({1.5, 1.0, 1.0}, 1, 5.0, &found, &d2) == 1);
+  Eigen::Vector3d found[1];
+  double d2[1];
+  CHECK(local.Nearest({100.0, 1.0, 1.0}, 1, 5.0, found, d2) == 0);
+  CHECK(local.Nearest({1.5, 1.0, 1.0}, 1, 5.0, found, d2) == 1);
   // Once the vehicle is there, it is the other way round.
   local.Update(map, {}, {100.0, 0.0, 0.0});
-  CHECK(local.Nearest({100.0, 1.0, 1.0}, 1, 5.0, &found, &d2) == 1);
-  CHECK(local.Nearest({1.5, 1.0, 1.0}, 1, 5.0, &found, &d2) == 0);
+  CHECK(local.Nearest({100.0, 1.0, 1.0}, 1, 5.0, found, d2) == 1);
+  CHECK(local.Nearest({1.5, 1.0, 1.0}, 1, 5.0, found, d2) == 0);
 }
