@@ -23,6 +23,12 @@ std::vector<FeaturePoint> Thin(const std::vector<FeaturePoint>& points, double v
   return kept;
 }
 
+// An odometry guess within one sigma of the prediction, on every axis, leads where the prediction
+// would: one start is enough.
+bool WithinPrior(const Vector6d& x0, const MotionPrior& prior) {
+  return ((x0 - prior.mean).cwiseAbs().array() < prior.sigma.array()).all();
+}
+
 }  // namespace
 
 LidarMapping::LidarMapping(const MappingConfig& config)
@@ -139,7 +145,7 @@ Vector12d LidarMapping::Register(const SweepFeatures& sweep_in, double t0_s, dou
   // One round from each start, then the better one goes on.
   MappingReport best_report;
   Vector12d best = RegisterFrom(sweep, t0_s, t1_s, T_world_start, x0, prior, map, 1, &best_report);
-  if ((x0 - prior.mean).norm() > 1e-9) {
+  if (!WithinPrior(x0, prior)) {
     MappingReport other_report;
     const Vector12d other =
         RegisterFrom(sweep, t0_s, t1_s, T_world_start, prior.mean, prior, map, 1, &other_report);

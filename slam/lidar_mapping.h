@@ -78,9 +78,9 @@ class LidarMapping {
   // The sweep's start correction e and motion x over [t0_s, t1_s] ([e; x]), from the body pose
   // T_world_start at t0, the odometry's guess x0 and the motion prior: the sweep started at
   // T_world_start T(e) and ended at T_world_start T(e) T(x). Nothing is added to the map.
-  // Registration is started from x0 and, when it differs, from the prior's mean; the start that
-  // ends with more close matches wins (a poor odometry guess in a fast turn can lead the solver
-  // to a wrong minimum).
+  // Registration is started from x0 and, when x0 lies outside the prior's one-sigma box, also
+  // from the prior's mean; the start that ends with more close matches wins (a poor odometry
+  // guess in a fast turn can lead the solver to a wrong minimum).
   Vector12d Register(const SweepFeatures& sweep, double t0_s, double t1_s,
                      const Pose3& T_world_start, const Vector6d& x0, const MotionPrior& prior,
                      MappingReport* report) const;
