@@ -16,8 +16,3 @@ mission:
     - [-1.5, 1.5, 1.5]     # 90 degrees
     - [-1.5, -1.5, 1.2]    # 90 degrees
     - [-1.5, 0.5, 1.2]     # 180 degree reversal, then ~108 degrees back toward the centre
-# Regression budgets for CI (tests/scenario_gates_test.cc); `nodlab run` exits 4 when one is missed.
-gate:
-  max_drift_pct: 1.0         # the paper's target; seeds 1-4 gave 0.60-0.78%
-  max_ate_m: 0.35            # seeds 1-4: 0.17-0.19 m
-  max_map_error_p95_m: 0.35  # seeds 1-4: 0.19-0.24 m

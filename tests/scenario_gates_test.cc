@@ -43,7 +43,7 @@ TEST_CASE("gate: a shortened indoor loop at 2 m/s and 1 rad/s meets its budgets"
 }
 
 TEST_CASE("gate: the room-turn mission meets its budgets", "[gate]") {
-  CheckGate("scenarios/room_turn.yaml");
+  CheckGate("scenarios/gates/room_turn.yaml");
 }
 
 TEST_CASE("gate: a short outdoor leg meets its budgets", "[gate]") {
@@ -52,8 +52,9 @@ TEST_CASE("gate: a short outdoor leg meets its budgets", "[gate]") {
 
 TEST_CASE("gate: a regressed SLAM fails the room-turn gate with exit code 4", "[gate]") {
   test::TempDir dir;
-  const test::CliResult run = test::RunNodlab({"run", test::SourcePath("scenarios/room_turn.yaml"),
-                                               "--out", dir.path(), "--set", "slam.imu=false"});
+  const test::CliResult run =
+      test::RunNodlab({"run", test::SourcePath("scenarios/gates/room_turn.yaml"), "--out",
+                       dir.path(), "--set", "slam.imu=false"});
   INFO(run.out << run.err);
   CHECK(run.exit_code == 4);
   CHECK(run.err.find("nodlab run: gate: loop-closure drift") != std::string::npos);
