@@ -6,12 +6,6 @@
 namespace nodlab::cli {
 namespace {
 
-std::string Format(const char* fmt, double a, double b = 0.0) {
-  char text[160];
-  std::snprintf(text, sizeof(text), fmt, a, b);
-  return text;
-}
-
 // A budget of 0 is none; a figure that is absent misses a budget that is set.
 void Check(double budget, const std::optional<double>& figure, const char* name, const char* unit,
            std::vector<std::string>* failures) {
@@ -19,8 +13,9 @@ void Check(double budget, const std::optional<double>& figure, const char* name,
   if (!figure) {
     failures->push_back(std::string(name) + " not scored");
   } else if (!(*figure <= budget)) {
-    failures->push_back(std::string(name) + Format(" %.3f", *figure) + unit +
-                        Format(" > %.3f", budget) + unit);
+    char line[160];
+    std::snprintf(line, sizeof(line), "%s %.3f%s > %.3f%s", name, *figure, unit, budget, unit);
+    failures->push_back(line);
   }
 }
 
@@ -45,9 +40,13 @@ std::string GateSummary(const scenario::GateConfig& gate) {
     if (!out.empty()) out += ", ";
     out += text;
   };
-  add(gate.max_drift_pct, Format("drift <= %.3f%%", gate.max_drift_pct));
-  add(gate.max_ate_m, Format("ATE <= %.3f m", gate.max_ate_m));
-  add(gate.max_map_error_p95_m, Format("map error p95 <= %.3f m", gate.max_map_error_p95_m));
+  char text[64];
+  std::snprintf(text, sizeof(text), "drift <= %.3f%%", gate.max_drift_pct);
+  add(gate.max_drift_pct, text);
+  std::snprintf(text, sizeof(text), "ATE <= %.3f m", gate.max_ate_m);
+  add(gate.max_ate_m, text);
+  std::snprintf(text, sizeof(text), "map error p95 <= %.3f m", gate.max_map_error_p95_m);
+  add(gate.max_map_error_p95_m, text);
   return out;
 }
 
