@@ -23,5 +23,7 @@ nodlab_target_options(nodlab_report)
 target_link_libraries(nodlab_report
   PUBLIC nodlab_metrics Eigen3::Eigen mujoco::mujoco
   PRIVATE nodlab_scenario nodlab_sim nlohmann_json::nlohmann_json ${PCL_LIBRARIES}
-          PkgConfig::OSMESA PkgConfig::STB)
+          PkgConfig::STB ${CMAKE_DL_LIBS})
+# OSMesa's header only: the library is opened at render time (scene_render.cc says why).
+target_include_directories(nodlab_report PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_include_directories(nodlab_report PRIVATE ${PCL_INCLUDE_DIRS})

@@ -1,12 +1,14 @@
 #include "metrics/report/scene_render.h"
 
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 #include <stb_image_write.h>
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace nodlab::metrics::report {
@@ -31,11 +33,36 @@ double StaticHitDistance(const mjModel* m, const mjData* d, Eigen::Vector3d from
   return -1.0;
 }
 
-struct OsMesaContext {
-  OSMesaContext context = nullptr;
-  ~OsMesaContext() {
-    if (context) OSMesaDestroyContext(context);
+// OSMesa is opened only when a picture is rendered: linked into the program, it and the LLVM it
+// pulls in cost every nodlab command ~50 MB of resident memory (measured with `nodlab keys`).
+// RTLD_GLOBAL lets MuJoCo's GL loader find OSMesaGetProcAddress, as when linked.
+struct OsMesa {
+  using CreateFn = OSMesaContext (*)(GLenum, GLint, GLint, GLint, OSMesaContext);
+  using MakeCurrentFn = GLboolean (*)(OSMesaContext, void*, GLenum, GLsizei, GLsizei);
+  using DestroyFn = void (*)(OSMesaContext);
+
+  OsMesa() {
+    library = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_GLOBAL);
+    if (!library) throw std::runtime_error(std::string("scene render: ") + dlerror());
+    create = reinterpret_cast<CreateFn>(dlsym(library, "OSMesaCreateContextExt"));
+    make_current = reinterpret_cast<MakeCurrentFn>(dlsym(library, "OSMesaMakeCurrent"));
+    destroy = reinterpret_cast<DestroyFn>(dlsym(library, "OSMesaDestroyContext"));
+    if (!create || !make_current || !destroy) {
+      throw std::runtime_error("scene render: libOSMesa.so.8 lacks the OSMesa context functions");
+    }
   }
+  ~OsMesa() {
+    if (context) destroy(context);
+    // Not dlclose'd: MuJoCo keeps the GL entry points it looked up.
+  }
+  OsMesa(const OsMesa&) = delete;
+  OsMesa& operator=(const OsMesa&) = delete;
+
+  void* library = nullptr;
+  CreateFn create = nullptr;
+  MakeCurrentFn make_current = nullptr;
+  DestroyFn destroy = nullptr;
+  OSMesaContext context = nullptr;
 };
 
 struct ModelCopy {
@@ -87,11 +114,11 @@ std::string RenderScenePng(const mjModel* model, const mjData* data, const FreeC
   m->vis.global.offheight = height_px;
   std::unique_ptr<mjData, DataCopy> d(mj_copyData(nullptr, m.get(), data));
 
-  OsMesaContext gl;
-  gl.context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  OsMesa gl;
+  gl.context = gl.create(OSMESA_RGBA, 24, 8, 0, nullptr);
   std::vector<unsigned char> window(static_cast<size_t>(width_px) * height_px * 4);
   if (!gl.context ||
-      !OSMesaMakeCurrent(gl.context, window.data(), GL_UNSIGNED_BYTE, width_px, height_px)) {
+      !gl.make_current(gl.context, window.data(), GL_UNSIGNED_BYTE, width_px, height_px)) {
     throw std::runtime_error("scene render: cannot create an OSMesa context");
   }
 
