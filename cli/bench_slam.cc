@@ -62,7 +62,10 @@ int BenchSlam(const std::string& scenario_path, bool json) {
   const sensors::LidarMount mount =
       sensors::MountFromModel(run.simulation->model(), run.simulation->vehicle());
   const double rss_before_mb = PeakRssMb();
-  slam::Loam loam(scenario::ResolvedSlamConfig(run.scenario), mount, rec.start);
+  // One thread by definition: the lockstep mode, whatever the scenario asks for.
+  slam::SlamConfig config = scenario::ResolvedSlamConfig(run.scenario);
+  config.threaded_mapping = false;
+  slam::Loam loam(config, mount, rec.start);
   StageClock clock;
   loam.set_stage_observer(&clock);
   const double cpu_start = ThreadCpuSeconds();

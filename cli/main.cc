@@ -7,8 +7,8 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/bench_command.h"
-#include "cli/metrics_command.h"
 #include "cli/map_accuracy.h"
+#include "cli/metrics_command.h"
 #include "cli/prepared_run.h"
 #include "cli/report_command.h"
 #include "cli/run_command.h"

@@ -132,7 +132,12 @@ int PrintMapAccuracy(const std::string& run_dir) {
     throw InputError(e.what());
   }
   const auto start = std::chrono::steady_clock::now();
-  const MapAccuracy scores = ScoreRunMaps(s, run_dir);
+  MapAccuracy scores;
+  try {
+    scores = ScoreRunMaps(s, run_dir);
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());  // an unreadable map or world is bad input here
+  }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (const auto& e = scores.map_error) {

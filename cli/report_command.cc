@@ -23,6 +23,10 @@ int ReportRun(const ReportOptions& options) {
   const std::string out = options.out_file.empty()
                               ? (std::filesystem::path(options.run_dir) / "report.html").string()
                               : options.out_file;
+  const std::filesystem::path folder = std::filesystem::path(out).parent_path();
+  if (!options.out_file.empty() && !folder.empty() && !std::filesystem::is_directory(folder)) {
+    throw InputError("--out " + out + ": no folder " + folder.string());
+  }
   WriteRunReport(options.run_dir, out);
   return kExitOk;
 }

@@ -213,7 +213,12 @@ int RunScenario(const RunOptions& options) {
       : run.scenario.output.octomap_resolution_m > 0.0 ? ",estimate.tum,slam.json,map.pcd,map.bt"
                                                        : ",estimate.tum,slam.json,map.pcd",
       slam && slam->exported_sweeps() >= 0 ? ",export/" : "");
-  WriteRunReport(out.string(), (out / "report.html").string());
+  // The report draws what was scored; failing to draw it must not hide the run's own outcome.
+  try {
+    WriteRunReport(out.string(), (out / "report.html").string());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "nodlab run: no report.html: %s\n", e.what());
+  }
   if (sim.status() != sim::FlightStatus::kLanded) {
     std::fprintf(stderr, "nodlab run: %s; kept what was recorded in %s\n", FailureLine(sim).c_str(),
                  out.string().c_str());

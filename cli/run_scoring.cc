@@ -37,7 +37,13 @@ metrics::RunMetrics ScoreRun(const FinishedRun& run, std::string* why_unscored) 
     why = e.what();
   }
   if (run.slam_ran && run.landed && run.scenario) {
-    const MapAccuracy maps = ScoreRunMaps(*run.scenario, run.out_dir);
+    MapAccuracy maps;
+    try {
+      maps = ScoreRunMaps(*run.scenario, run.out_dir);
+    } catch (const std::exception& e) {
+      // Unscored maps leave their keys null; metrics.json is still written.
+      std::fprintf(stderr, "nodlab run: maps not scored: %s\n", e.what());
+    }
     if (maps.map_error) {
       scored.map.map_error_mean_m = maps.map_error->mean_m;
       scored.map.map_error_p95_m = maps.map_error->p95_m;

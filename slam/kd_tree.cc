@@ -14,8 +14,6 @@ namespace {
 // Small leaves favour query time over build time, the right trade for a map queried for every
 // feature point of a sweep.
 constexpr size_t kLeafMaxSize = 10;
-// Bounded searches keep their candidates on the stack.
-constexpr size_t kMaxBoundedK = 64;
 
 // nanoflann's dataset interface over the points; the index keeps a reference to it.
 struct Cloud {
@@ -85,7 +83,9 @@ int KdTree::NearestWithin(const Eigen::Vector3d& q, int k, double max_squared_m2
   if (k <= 0 || impl_ == nullptr) return 0;
   const size_t capacity = std::min(static_cast<size_t>(k), size());
   uint32_t found[kMaxBoundedK];
-  if (capacity > kMaxBoundedK) throw std::invalid_argument("KdTree: bounded search with k > 64");
+  if (capacity > static_cast<size_t>(kMaxBoundedK)) {
+    throw std::invalid_argument("KdTree: bounded search with k > kMaxBoundedK");
+  }
   nanoflann::KNNResultSet<double, uint32_t> result(capacity);
   result.init(found, squared_distances_m2);
   // The set's worst distance is its last slot: starting it at the bound prunes every branch

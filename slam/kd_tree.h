@@ -32,6 +32,8 @@ class KdTree {
   // its distance anyway. Returns the count found.
   int NearestWithin(const Eigen::Vector3d& q, int k, double max_squared_m2, int* indices,
                     double* squared_distances_m2) const;
+  // The largest k of a bounded search (its candidates are kept on the stack).
+  static constexpr int kMaxBoundedK = 64;
 
   const std::vector<Eigen::Vector3d>& points() const;
   size_t size() const;

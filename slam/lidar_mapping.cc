@@ -1,6 +1,8 @@
 #include "slam/lidar_mapping.h"
 
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <unordered_set>
 
 #include <Eigen/Eigenvalues>
@@ -36,7 +38,12 @@ LidarMapping::LidarMapping(const MappingConfig& config)
       edge_map_(config.edge_map),
       plane_map_(config.plane_map),
       edge_local_(config.local_map),
-      plane_local_(config.local_map) {}
+      plane_local_(config.local_map) {
+  if (config.neighbours < 3 || config.neighbours > LocalMap::kMaxK) {
+    throw std::invalid_argument("MappingConfig::neighbours must be within 3.." +
+                                std::to_string(LocalMap::kMaxK));
+  }
+}
 
 // The point's k nearest map neighbours, analysed, if they are all close enough.
 std::optional<LidarMapping::Nearby> LidarMapping::NeighboursOf(const LocalMap& map,

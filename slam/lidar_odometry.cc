@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <stdexcept>
+#include <string>
 
 namespace nodlab::slam {
 namespace {
@@ -10,6 +12,13 @@ namespace {
 double Fraction(double t, double t0, double t1) { return t1 > t0 ? (t - t0) / (t1 - t0) : 1.0; }
 
 }  // namespace
+
+LidarOdometry::LidarOdometry(const OdometryConfig& config) : config_(config) {
+  if (config.candidates < 3 || config.candidates > kMaxCandidates) {
+    throw std::invalid_argument("OdometryConfig::candidates must be within 3.." +
+                                std::to_string(kMaxCandidates));
+  }
+}
 
 void LidarOdometry::SetReference(const ProjectedSweep& reference) {
   edge_tree_ = KdTree(reference.edges);
@@ -23,8 +32,7 @@ std::vector<Correspondence> LidarOdometry::Match(const SweepFeatures& current, d
                                                  OdometryReport* report) const {
   std::vector<Correspondence> cs;
   // Bounded searches: candidates beyond the match distance would be rejected anyway.
-  constexpr int kMaxCandidates = 64;
-  const int candidates = std::min(config_.candidates, kMaxCandidates);
+  const int candidates = config_.candidates;
   int idx[kMaxCandidates];
   double d2[kMaxCandidates];
   const double max2 = config_.max_match_distance_m * config_.max_match_distance_m;

@@ -50,7 +50,9 @@ struct OdometryReport {
 
 class LidarOdometry {
  public:
-  explicit LidarOdometry(const OdometryConfig& config) : config_(config) {}
+  // Throws std::invalid_argument unless 3 <= candidates <= kMaxCandidates.
+  explicit LidarOdometry(const OdometryConfig& config);
+  static constexpr int kMaxCandidates = KdTree::kMaxBoundedK;
 
   // The previous sweep, projected to this sweep's start.
   void SetReference(const ProjectedSweep& reference);

@@ -16,6 +16,7 @@
 // sweep's end. Results then depend on when the worker finishes.
 #pragma once
 
+#include <cassert>
 #include <deque>
 #include <future>
 #include <string>
@@ -108,7 +109,10 @@ class Loam {
   const std::vector<SlamEvent>& events() const { return events_; }
   const SlamStats& stats() const { return stats_; }
   // The map. In the threaded mode, read it only after Finish(): the worker may be adding to it.
-  const LidarMapping& mapping() const { return mapping_; }
+  const LidarMapping& mapping() const {
+    assert(!mapping_in_flight_.valid() && "the worker may be adding to the map");
+    return mapping_;
+  }
 
  private:
   void Process();

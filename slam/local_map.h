@@ -42,7 +42,7 @@ class LocalMap {
   // threads at once.
   int Nearest(const Eigen::Vector3d& q, int k, double max_distance_m, Eigen::Vector3d* points,
               double* squared_distances_m2) const;
-  static constexpr int kMaxK = 64;
+  static constexpr int kMaxK = KdTree::kMaxBoundedK;
 
   size_t size() const { return base_.size() + recent_.size(); }
   int base_builds() const { return base_builds_; }

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "slam/kd_tree.h"
+#include "slam/lidar_mapping.h"
+#include "slam/lidar_odometry.h"
 #include "slam/local_map.h"
 #include "slam/voxel_map.h"
 
@@ -114,4 +116,15 @@ TEST_CASE("the local map leaves out cubes far from the vehicle", "[slam]") {
   local.Update(map, {}, {100.0, 0.0, 0.0});
   CHECK(local.Nearest({100.0, 1.0, 1.0}, 1, 5.0, found, d2) == 1);
   CHECK(local.Nearest({1.5, 1.0, 1.0}, 1, 5.0, found, d2) == 0);
+}
+
+TEST_CASE("neighbour counts beyond a bounded search's reach are refused, not clamped", "[slam]") {
+  MappingConfig mapping;
+  mapping.neighbours = KdTree::kMaxBoundedK + 1;
+  CHECK_THROWS_AS(LidarMapping(mapping), std::invalid_argument);
+  mapping.neighbours = 5;
+  CHECK_NOTHROW(LidarMapping(mapping));
+  OdometryConfig odometry;
+  odometry.candidates = KdTree::kMaxBoundedK + 1;
+  CHECK_THROWS_AS(LidarOdometry(odometry), std::invalid_argument);
 }

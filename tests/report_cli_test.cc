@@ -305,6 +305,13 @@ TEST_CASE("a missing folder or required file, or a malformed one, is one line an
   CHECK(bad_tum.err == "nodlab: " + run.File("estimate.tum") +
                            ":2: expected 8 numbers (t x y z qx qy qz qw), found 3\n");
   CHECK(!fs::exists(run.File("report.html")));
+
+  run.Write("estimate.tum", "");
+  const std::string nowhere = run.File("no/such/folder/report.html");
+  const test::CliResult bad_out = test::RunNodlab({"report", run.path(), "--out", nowhere});
+  CHECK(bad_out.exit_code == 2);
+  CHECK(bad_out.err ==
+        "nodlab: --out " + nowhere + ": no folder " + run.File("no/such/folder") + "\n");
 }
 
 TEST_CASE("without gnuplot on PATH the report fails saying so, and writes nothing") {
