@@ -94,6 +94,17 @@ struct LidarMount {
   Eigen::Vector3d axis_hinge = Eigen::Vector3d::UnitY();
   Eigen::Isometry3d T_hinge_lidar = Eigen::Isometry3d::Identity();
 
+  // BodyFromLidar(servo_angle_rad) * p_lidar for one point, by Rodrigues' formula about the hinge
+  // axis: one sine and cosine per point instead of a matrix and two matrix products.
+  Eigen::Vector3d BodyPoint(double servo_angle_rad, const Eigen::Vector3d& p_lidar) const {
+    const Eigen::Vector3d q = T_hinge_lidar * p_lidar;
+    const double c = std::cos(servo_angle_rad);
+    const double s = std::sin(servo_angle_rad);
+    const Eigen::Vector3d turned =
+        q * c + axis_hinge.cross(q) * s + axis_hinge * (axis_hinge.dot(q) * (1.0 - c));
+    return T_body_hinge * turned;
+  }
+
   Eigen::Isometry3d BodyFromLidar(double servo_angle_rad) const {
     const Eigen::Matrix3d turn = Eigen::AngleAxisd(servo_angle_rad, axis_hinge).toRotationMatrix();
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();

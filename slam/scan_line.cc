@@ -3,22 +3,6 @@
 #include <cmath>
 
 namespace nodlab::slam {
-namespace {
-
-// LidarMount::BodyFromLidar applied to one point, by Rodrigues' formula about the hinge axis: one
-// sine and cosine per point instead of a rotation matrix and two matrix products.
-Eigen::Vector3d BodyPoint(const sensors::LidarMount& mount, double servo_angle_rad,
-                          const Eigen::Vector3d& p_lidar) {
-  const Eigen::Vector3d q = mount.T_hinge_lidar * p_lidar;
-  const Eigen::Vector3d& k = mount.axis_hinge;
-  const double c = std::cos(servo_angle_rad);
-  const double s = std::sin(servo_angle_rad);
-  const Eigen::Vector3d turned = q * c + k.cross(q) * s + k * (k.dot(q) * (1.0 - c));
-  return mount.T_body_hinge * turned;
-}
-
-}  // namespace
-
 std::optional<ScanLine> AssembleScanLine(const sensors::LidarScan& scan, const ServoTrack& servo,
                                          const sensors::LidarMount& mount,
                                          const AssemblyConfig& config) {
@@ -36,7 +20,7 @@ std::optional<ScanLine> AssembleScanLine(const sensors::LidarScan& scan, const S
     const double t = scan.StepTime(i);
     const double a = sensors::Utm30lx::StepAngleRad(i);
     const Eigen::Vector3d p =
-        BodyPoint(mount, servo.AngleAt(t), Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0));
+        mount.BodyPoint(servo.AngleAt(t), Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0));
     const bool on_airframe = (p.array() >= config.self_box_min_m.array()).all() &&
                              (p.array() <= config.self_box_max_m.array()).all();
     if (on_airframe) continue;
