@@ -1,5 +1,7 @@
 // Map scores against hand-counted answers: point distances to a known floor, and an OctoMap
 // built voxel by voxel around a floor that lies inside a layer of voxels (not on their faces).
+#include <cmath>
+
 #include <catch2/catch.hpp>
 
 #include <octomap/OcTree.h>
@@ -65,7 +67,12 @@ TEST_CASE("OctoMap precision and recall over the voxels the map knows", "[map]")
   const std::string bt = dir.File("map.bt");
   REQUIRE(tree.writeBinary(bt));  // max-likelihood and pruned, as a run writes it
   octomap::OcTree pruned(bt);
-  CHECK(pruned.getNumLeafNodes() < tree.getNumLeafNodes() + 8);
+  // The block really is one 0.2 m leaf in the file, so the scorer must expand it.
+  int block_leaves = 0;
+  for (auto it = pruned.begin_leafs(); it != pruned.end_leafs(); ++it) {
+    block_leaves += std::abs(it.getSize() - 0.2) < 1e-9 && pruned.isNodeOccupied(*it);
+  }
+  CHECK(block_leaves == 1);
 
   const cli::OccupancyScores s = cli::ScoreOctoMap(truth, bt);
   CHECK(s.resolution_m == Approx(0.1));
