@@ -1,14 +1,13 @@
 #include "cli/run_scoring.h"
 
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/map_accuracy.h"
 #include "metrics/metrics_json.h"
+#include "metrics/report/atomic_file.h"
 #include "metrics/trajectory_error.h"
 #include "metrics/tum_trajectory.h"
 
@@ -58,17 +57,7 @@ metrics::RunMetrics ScoreRun(const FinishedRun& run, std::string* why_unscored) 
 }
 
 void WriteMetricsJson(const std::string& path, const metrics::RunMetrics& metrics) {
-  const std::string temporary = path + ".partial";
-  {
-    std::ofstream out(temporary);
-    out << metrics::RunMetricsJson(metrics).dump(2) << "\n";
-    out.close();
-    if (!out) throw std::runtime_error(temporary + ": write failed");
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error)
-    throw std::runtime_error(path + ": cannot rename " + temporary + ": " + error.message());
+  metrics::report::WriteFileAtomically(path, metrics::RunMetricsJson(metrics).dump(2) + "\n");
 }
 
 }  // namespace nodlab::cli

@@ -110,7 +110,11 @@ TEST_CASE("without SLAM metrics.json keeps the keys, the trajectory figures null
   CHECK(metrics["environment"] == "indoor");
   CHECK(metrics["max_speed_mps"].get<double>() > 0.9);
   CHECK(metrics["sim_time_s"].get<double>() > 40);
-  CHECK_FALSE(fs::exists(dir.File("metrics.json.partial")));
+  // Every file in the folder is one the run names: no temporary is left behind.
+  for (const fs::directory_entry& e : fs::directory_iterator(dir.path())) {
+    INFO(e.path().filename());
+    CHECK(e.path().filename().string().find(".tmp") == std::string::npos);
+  }
 }
 
 TEST_CASE("ground_truth.tum holds the pose at 200 Hz, and metrics.json agrees with nodlab metrics") {
