@@ -149,6 +149,12 @@ void Loam::RunOdometry(double t_s) {
   poses_.push_back({t_s, T_world_sweep_start_ * MotionToPose(x)});
 }
 
+// The sweep's end pose replaces the odometry's pose at (or after) that instant.
+void Loam::EndSweepPose(double t1_s, const Pose3& T_world_end) {
+  while (!poses_.empty() && poses_.back().t_s >= t1_s) poses_.pop_back();
+  poses_.push_back({t1_s, T_world_end});
+}
+
 void Loam::FinishSweep(double t1_s) {
   if (t1_s <= sweep_t0_s_) return;
   // Threaded mode: the previous sweep's mapping first, so that this sweep's final odometry runs
@@ -170,8 +176,7 @@ void Loam::FinishSweep(double t1_s) {
       RunMappingJob(mapping_, &job);
     }
     TakeMapping(job);
-    while (!poses_.empty() && poses_.back().t_s >= t1_s) poses_.pop_back();
-    poses_.push_back({t1_s, job.T_world_end});
+    EndSweepPose(t1_s, job.T_world_end);
   }
   StartNextSweep(t1_s);
 }
@@ -192,8 +197,7 @@ MappingJob Loam::PrepareMapping(double t1_s, const ImuSweep& imu) const {
 void Loam::StartProvisionally(const MappingJob& job) {
   const Pose3 T_end = job.T_world_start * MotionToPose(job.guess);
   odometry_.SetReference(ProjectToEnd(job.deskewed, job.t0_s, job.t1_s, job.guess));
-  while (!poses_.empty() && poses_.back().t_s >= job.t1_s) poses_.pop_back();
-  poses_.push_back({job.t1_s, T_end});
+  EndSweepPose(job.t1_s, T_end);
   CarryVelocity(job.guess, job.t1_s - job.t0_s, job.imu);
   last_motion_ = job.guess;
   last_duration_s_ = job.t1_s - job.t0_s;

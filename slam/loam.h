@@ -119,6 +119,7 @@ class Loam {
   void AddLine(const sensors::LidarScan& scan, const ScanLine& line);
   void RunOdometry(double t_s);
   void FinishSweep(double t1_s);
+  void EndSweepPose(double t1_s, const Pose3& T_world_end);
   MappingJob PrepareMapping(double t1_s, const ImuSweep& imu) const;
   void StartProvisionally(const MappingJob& job);
   void TakeMapping(const MappingJob& job);
