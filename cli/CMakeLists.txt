@@ -5,7 +5,7 @@ add_library(nodlab_cli_lib prepared_run.cc run_command.cc bench_command.cc bench
             sweep_splitter.cc)
 nodlab_target_options(nodlab_cli_lib)
 target_link_libraries(nodlab_cli_lib PUBLIC nodlab_scenario nodlab_sensors nodlab_slam nodlab_sim nodlab_metrics nodlab_report
-                      PRIVATE nlohmann_json::nlohmann_json octomap ${PCL_LIBRARIES})
+                      PRIVATE nodlab_io nlohmann_json::nlohmann_json octomap ${PCL_LIBRARIES})
 target_include_directories(nodlab_cli_lib PRIVATE ${PCL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 
 add_executable(nodlab main.cc)

@@ -8,14 +8,12 @@
 #include <stdexcept>
 
 #include <octomap/OcTree.h>
-#include <pcl/io/pcd_io.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
 
 #include "cli/prepared_run.h"
 #include "cli/quiet_stderr.h"
+#include "io/point_cloud_file.h"
+#include "scenarios/scenario.h"
 #include "sim/sim_error.h"
-#include "sim/world_model.h"
 
 namespace nodlab::cli {
 namespace {
@@ -44,15 +42,13 @@ uint64_t SurfaceVoxels(const sensors::SurfaceDistance& truth, const Eigen::Vecto
   return n;
 }
 
-std::vector<Eigen::Vector3d> ReadPcd(const std::string& path) {
-  pcl::PointCloud<pcl::PointXYZ> cloud;
-  if (pcl::io::loadPCDFile(path, cloud) != 0) {
-    throw std::runtime_error(path + ": cannot read the point cloud");
+// The scenario's world, its error naming the world file.
+sim::WorldModel LoadScenarioWorld(const scenario::Scenario& scenario) {
+  try {
+    return scenario::LoadWorld(scenario);
+  } catch (const sim::SimError& e) {
+    throw std::runtime_error(scenario.world + ": " + e.what());
   }
-  std::vector<Eigen::Vector3d> points;
-  points.reserve(cloud.size());
-  for (const pcl::PointXYZ& p : cloud) points.emplace_back(p.x, p.y, p.z);
-  return points;
 }
 
 }  // namespace
@@ -103,22 +99,14 @@ OccupancyScores ScoreOctoMap(const sensors::SurfaceDistance& truth, const std::s
   return s;
 }
 
-MapAccuracy ScoreRunMaps(const scenario::Scenario& scenario, const std::string& run_dir) {
+MapAccuracy ScoreRunMaps(const sim::WorldModel& world, const std::string& run_dir) {
   const fs::path dir(run_dir);
   const bool has_pcd = fs::exists(dir / "map.pcd");
   const bool has_bt = fs::exists(dir / "map.bt");
   MapAccuracy scores;
   if (!has_pcd && !has_bt) return scores;
-  std::optional<sim::WorldModel> world;
-  try {
-    world.emplace(sim::WorldModel::Load(
-        scenario.world, scenario.vehicle,
-        scenario.servo_axis == "turn" ? sim::ServoAxis::kTurn : sim::ServoAxis::kNod));
-  } catch (const sim::SimError& e) {
-    throw std::runtime_error(scenario.world + ": " + e.what());
-  }
-  const sensors::SurfaceDistance truth(world->model());
-  if (has_pcd) scores.map_error = ScorePoints(truth, ReadPcd((dir / "map.pcd").string()));
+  const sensors::SurfaceDistance truth(world.model());
+  if (has_pcd) scores.map_error = ScorePoints(truth, io::ReadPcd((dir / "map.pcd").string()));
   if (has_bt) scores.octomap = ScoreOctoMap(truth, (dir / "map.bt").string());
   return scores;
 }
@@ -134,7 +122,7 @@ int PrintMapAccuracy(const std::string& run_dir) {
   const auto start = std::chrono::steady_clock::now();
   MapAccuracy scores;
   try {
-    scores = ScoreRunMaps(s, run_dir);
+    scores = ScoreRunMaps(LoadScenarioWorld(s), run_dir);
   } catch (const std::runtime_error& e) {
     throw InputError(e.what());  // an unreadable map or world is bad input here
   }

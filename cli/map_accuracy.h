@@ -13,7 +13,7 @@
 //   the shipped worlds) meets the voxels on both sides, and the map can only fill one of them,
 //   so recall counts the free-side layer as missed where the map knows it as free; buried faces
 //   of overlapping geoms count as surfaces.
-// PCL and OctoMap stay in the .cc.
+// OctoMap stays in the .cc.
 #pragma once
 
 #include <cstdint>
@@ -23,8 +23,8 @@
 
 #include <Eigen/Core>
 
-#include "scenarios/scenario.h"
 #include "sensors/surface_distance.h"
+#include "sim/world_model.h"
 
 namespace nodlab::cli {
 
@@ -54,9 +54,10 @@ PointErrorStats ScorePoints(const sensors::SurfaceDistance& truth,
 // Throws std::runtime_error naming the file if it cannot be read.
 OccupancyScores ScoreOctoMap(const sensors::SurfaceDistance& truth, const std::string& bt_path);
 
-// Scores run_dir/map.pcd and run_dir/map.bt (each if present) against the scenario's world.
-// Throws std::runtime_error naming the file on an unreadable map or world.
-MapAccuracy ScoreRunMaps(const scenario::Scenario& scenario, const std::string& run_dir);
+// Scores run_dir/map.pcd and run_dir/map.bt (each if present) against the world the run flew
+// (scenario::LoadWorld of its scenario). Throws std::runtime_error naming the file on an
+// unreadable map.
+MapAccuracy ScoreRunMaps(const sim::WorldModel& world, const std::string& run_dir);
 
 // `nodlab map-accuracy RUN_DIR` (hidden): scores the maps of a finished run against the world of
 // its own scenario.yaml and prints the figures and the time scoring took. Returns the exit code.

@@ -5,32 +5,10 @@
 #include <stdexcept>
 
 #include <octomap/OcTree.h>
-#include <pcl/io/pcd_io.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
 
 #include "cli/quiet_stderr.h"
 
 namespace nodlab::cli {
-
-void WritePcd(const std::string& path, const std::vector<Eigen::Vector3d>& points_world) {
-  pcl::PointCloud<pcl::PointXYZ> cloud;
-  cloud.reserve(points_world.size());
-  for (const Eigen::Vector3d& p : points_world) {
-    cloud.push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                                  static_cast<float>(p.z())));
-  }
-  if (cloud.empty() || pcl::io::savePCDFileBinary(path, cloud) != 0) {
-    if (cloud.empty()) {
-      // PCL refuses an empty cloud; an empty map is still a valid (empty) file.
-      pcl::PCDWriter writer;
-      cloud.width = 0;
-      cloud.height = 1;
-      if (writer.writeASCII(path, cloud) == 0) return;
-    }
-    throw std::runtime_error(path + ": cannot write the point cloud");
-  }
-}
 
 struct OccupancyMap::Impl {
   explicit Impl(double resolution_m) : tree(resolution_m) {}

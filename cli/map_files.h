@@ -1,20 +1,14 @@
-// The map outputs of a run: the registered feature map as a PCD point cloud, and an OctoMap
-// occupancy tree (free space from the rays of each registered sweep). PCL and OctoMap stay in
-// the .cc: their headers are heavy.
+// The run's OctoMap occupancy tree (free space from the rays of each registered sweep), written
+// beside the feature map's map.pcd (io/point_cloud_file.h). OctoMap stays in the .cc: its
+// headers are heavy.
 #pragma once
 
 #include <memory>
 #include <string>
-#include <vector>
-
-#include <Eigen/Core>
 
 #include "slam/loam.h"
 
 namespace nodlab::cli {
-
-// Binary PCD with fields x y z. Throws std::runtime_error naming the file on failure.
-void WritePcd(const std::string& path, const std::vector<Eigen::Vector3d>& points_world);
 
 class OccupancyMap {
  public:

@@ -13,8 +13,7 @@ PreparedRun PrepareRun(const std::string& scenario_path,
   }
   const scenario::Scenario& s = run.scenario;
   try {
-    run.world = std::make_unique<sim::WorldModel>(sim::WorldModel::Load(
-        s.world, s.vehicle, s.servo_axis == "turn" ? sim::ServoAxis::kTurn : sim::ServoAxis::kNod));
+    run.world = std::make_unique<sim::WorldModel>(scenario::LoadWorld(s));
   } catch (const sim::SimError& e) {
     throw InputError(scenario::OriginOf(s, "world") + ": world: " + e.what());
   }

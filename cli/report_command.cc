@@ -9,10 +9,11 @@
 
 namespace nodlab::cli {
 
-void WriteRunReport(const std::string& run_dir, const std::string& out_file) {
+void WriteRunReport(const std::string& run_dir, const std::string& out_file,
+                    const sim::WorldModel* world) {
   size_t bytes = 0;
   try {
-    bytes = metrics::report::WriteDriftReport(run_dir, out_file);
+    bytes = metrics::report::WriteDriftReport(run_dir, out_file, world);
   } catch (const metrics::report::ReportInputError& e) {
     throw InputError(e.what());
   }

@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "sim/world_model.h"
+
 namespace nodlab::cli {
 
 struct ReportOptions {
@@ -11,9 +13,11 @@ struct ReportOptions {
   std::string out_file;  // empty: RUN_DIR/report.html
 };
 
-// Writes the report and prints where, with its size. Throws InputError (exit 2) for a missing
+// Writes the report and prints where, with its size. world: the run's world when the caller has it
+// loaded, else null (metrics::report::BuildDriftReport). Throws InputError (exit 2) for a missing
 // folder, scenario.yaml or ground_truth.tum, or a malformed file; std::runtime_error otherwise.
-void WriteRunReport(const std::string& run_dir, const std::string& out_file);
+void WriteRunReport(const std::string& run_dir, const std::string& out_file,
+                    const sim::WorldModel* world = nullptr);
 
 // Returns the process exit code; throws as WriteRunReport.
 int ReportRun(const ReportOptions& options);

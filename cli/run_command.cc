@@ -182,7 +182,7 @@ int RunScenario(const RunOptions& options) {
   finished.out_dir = out.string();
   finished.environment = run.scenario.environment;
   finished.slam_ran = slam != nullptr;
-  finished.scenario = &run.scenario;
+  finished.world = run.world.get();
   finished.landed = sim.status() == sim::FlightStatus::kLanded;
   finished.cost = {sim.time_s(), wall_s, wall_s > 0 ? sim.time_s() / wall_s : 0.0,
                    slam ? std::optional<double>(slam->slam_cpu_s()) : std::nullopt, PeakRssMb()};
@@ -215,7 +215,7 @@ int RunScenario(const RunOptions& options) {
       slam && slam->exported_sweeps() >= 0 ? ",export/" : "");
   // The report draws what was scored; failing to draw it must not hide the run's own outcome.
   try {
-    WriteRunReport(out.string(), (out / "report.html").string());
+    WriteRunReport(out.string(), (out / "report.html").string(), run.world.get());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "nodlab run: no report.html: %s\n", e.what());
   }

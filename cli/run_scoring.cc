@@ -1,13 +1,14 @@
 #include "cli/run_scoring.h"
 
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/map_accuracy.h"
+#include "io/atomic_file.h"
 #include "metrics/metrics_json.h"
-#include "metrics/report/atomic_file.h"
 #include "metrics/trajectory_error.h"
 #include "metrics/tum_trajectory.h"
 
@@ -21,24 +22,30 @@ metrics::RunMetrics ScoreRun(const FinishedRun& run, std::string* why_unscored) 
   scored.drift_target_pct = metrics::DriftTargetPct(config);
   scored.cost = run.cost;
   std::string why;
+  std::optional<metrics::Trajectory> ground_truth;
   try {
-    const metrics::Trajectory ground_truth = metrics::ReadTum(run.out_dir + "/ground_truth.tum");
-    scored.flight = metrics::MeasureFlight(ground_truth);
+    ground_truth = metrics::ReadTum(run.out_dir + "/ground_truth.tum");
     if (!run.slam_ran) {
       why = "SLAM was off";
     } else if (!run.landed) {
       why = "the flight did not land";
     } else {
       const metrics::Trajectory estimate = metrics::ReadTum(run.out_dir + "/estimate.tum");
-      scored.trajectory = metrics::ComputeTrajectoryMetrics(ground_truth, estimate, config);
+      scored.trajectory = metrics::ComputeTrajectoryMetrics(*ground_truth, estimate, config);
     }
   } catch (const metrics::TrajectoryError& e) {
     why = e.what();
   }
-  if (run.slam_ran && run.landed && run.scenario) {
+  // The trajectory figures include the flight's, measured once.
+  if (scored.trajectory) {
+    scored.flight = scored.trajectory->flight;
+  } else if (ground_truth) {
+    scored.flight = metrics::MeasureFlight(*ground_truth);
+  }
+  if (run.slam_ran && run.landed && run.world) {
     MapAccuracy maps;
     try {
-      maps = ScoreRunMaps(*run.scenario, run.out_dir);
+      maps = ScoreRunMaps(*run.world, run.out_dir);
     } catch (const std::exception& e) {
       // Unscored maps leave their keys null; metrics.json is still written.
       std::fprintf(stderr, "nodlab run: maps not scored: %s\n", e.what());
@@ -57,7 +64,7 @@ metrics::RunMetrics ScoreRun(const FinishedRun& run, std::string* why_unscored) 
 }
 
 void WriteMetricsJson(const std::string& path, const metrics::RunMetrics& metrics) {
-  metrics::report::WriteFileAtomically(path, metrics::RunMetricsJson(metrics).dump(2) + "\n");
+  io::WriteFileAtomically(path, metrics::RunMetricsJson(metrics).dump(2) + "\n");
 }
 
 }  // namespace nodlab::cli

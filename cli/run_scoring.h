@@ -5,7 +5,7 @@
 #include <string>
 
 #include "metrics/run_metrics.h"
-#include "scenarios/scenario.h"
+#include "sim/world_model.h"
 
 namespace nodlab::cli {
 
@@ -13,8 +13,8 @@ struct FinishedRun {
   std::string out_dir;      // holds ground_truth.tum and, with SLAM, estimate.tum
   std::string environment;  // the scenario's, "indoor" or "outdoor"
   bool slam_ran = false;
-  // The run's scenario, for its world's true surfaces (map accuracy); null leaves maps unscored.
-  const scenario::Scenario* scenario = nullptr;
+  // The world the run flew, for its true surfaces (map accuracy); null leaves maps unscored.
+  const sim::WorldModel* world = nullptr;
   bool landed = false;  // trajectory figures are only scored for a completed flight
   metrics::RunCost cost;
 };
@@ -23,7 +23,8 @@ struct FinishedRun {
 // whenever ground_truth.tum reads. *why_unscored (if given) says why the trajectory is absent.
 metrics::RunMetrics ScoreRun(const FinishedRun& run, std::string* why_unscored = nullptr);
 
-// Writes the JSON to a temporary file beside `path` and renames it: never half-written.
+// Writes the JSON to a temporary file beside `path` and renames it: never half-written
+// (io::WriteFileAtomically).
 void WriteMetricsJson(const std::string& path, const metrics::RunMetrics& metrics);
 
 }  // namespace nodlab::cli

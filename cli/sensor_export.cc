@@ -7,13 +7,14 @@
 #include <stdexcept>
 #include <utility>
 
-#include <pcl/io/pcd_io.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <nlohmann/json.hpp>
 
 #include "cli/export_readme.h"
 #include "cli/sweep_splitter.h"
+#include "io/atomic_file.h"
+#include "io/pcl_cloud_writer.h"
 #include "sensors/motion_history.h"
 
 namespace nodlab_export {
@@ -80,18 +81,6 @@ class RowFile {
   std::string pending_;
 };
 
-// Written under a temporary name and renamed: the file is whole or absent.
-void WriteWhole(const fs::path& path, const std::string& text) {
-  const fs::path part = path.string() + ".part";
-  {
-    std::FILE* f = std::fopen(part.c_str(), "w");
-    const bool ok = f && std::fwrite(text.data(), 1, text.size(), f) == text.size();
-    if (!f || std::fclose(f) != 0 || !ok)
-      throw std::runtime_error(path.string() + ": write failed");
-  }
-  fs::rename(part, path);
-}
-
 void WriteSweepPcd(const fs::path& path, const RawSweep& sweep,
                    const Eigen::Isometry3d& T_base_body) {
   pcl::PointCloud<nodlab_export::PcdPoint> cloud;
@@ -107,18 +96,7 @@ void WriteSweepPcd(const fs::path& path, const RawSweep& sweep,
     out.t = static_cast<float>(p.t_s - sweep.t_start_s);
     cloud.push_back(out);
   }
-  const std::string part = path.string() + ".part";
-  pcl::PCDWriter writer;
-  int result;
-  if (cloud.empty()) {
-    cloud.width = 0;  // PCL writes no empty binary cloud; an empty ASCII one is still valid
-    cloud.height = 1;
-    result = writer.writeASCII(part, cloud);
-  } else {
-    result = writer.writeBinary(part, cloud);
-  }
-  if (result != 0) throw std::runtime_error(path.string() + ": cannot write the point cloud");
-  fs::rename(part, path);
+  io::WritePclCloud(path.string(), cloud);
 }
 
 nlohmann::json PoseJson(const Eigen::Isometry3d& T) {
@@ -247,8 +225,9 @@ SensorExport::SensorExport(const std::string& dir, const scenario::Scenario& sce
                            const sensors::LidarMount& mount, const sim::Simulation& sim) {
   fs::create_directories(fs::path(dir) / "sweeps");
   impl_ = std::make_unique<Impl>(fs::path(dir), scenario, mount);
-  WriteWhole(fs::path(dir) / "extrinsics.json", ExtrinsicsJson(scenario, mount).dump(2) + "\n");
-  WriteWhole(fs::path(dir) / "README.md", kExportReadme);
+  io::WriteFileAtomically((fs::path(dir) / "extrinsics.json").string(),
+                          ExtrinsicsJson(scenario, mount).dump(2) + "\n");
+  io::WriteFileAtomically((fs::path(dir) / "README.md").string(), kExportReadme);
   ObserveTruth(sim);
 }
 

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cpu_time.h"
+#include "io/point_cloud_file.h"
 
 namespace nodlab::cli {
 namespace {
@@ -99,7 +100,7 @@ void SlamSession::Finish(const std::string& out_dir) {
   std::vector<Eigen::Vector3d> map = loam_->mapping().edge_map().AllPoints();
   const std::vector<Eigen::Vector3d> planes = loam_->mapping().plane_map().AllPoints();
   map.insert(map.end(), planes.begin(), planes.end());
-  WritePcd(out_dir + "/map.pcd", map);
+  io::WritePcd(out_dir + "/map.pcd", map);
   for (const slam::RegisteredSweep& sweep : loam_->TakeSweeps()) {
     if (occupancy_) occupancy_->Insert(sweep);
   }

@@ -1,6 +1,6 @@
-// The keys of metrics.json, named once for its writer (metrics_json.cc) and its reader (the drift
-// report), so a renamed key cannot leave the reader looking for the old one. What each figure is
-// and its unit: run_metrics.h and trajectory_metrics.h.
+// The keys of metrics.json, named once for its writer and its reader (RunMetricsJson and
+// RunMetricsFromJson, metrics_json.cc), so a renamed key cannot leave the reader looking for the
+// old one. What each figure is and its unit: run_metrics.h and trajectory_metrics.h.
 #pragma once
 
 namespace nodlab::metrics::keys {

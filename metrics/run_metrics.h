@@ -32,7 +32,8 @@ struct RunMetrics {
   std::string environment;  // "indoor" or "outdoor"
   double drift_target_pct = 0.0;
   std::optional<TrajectoryMetrics> trajectory;
-  std::optional<FlightFigures> flight;  // from the ground truth, whenever it could be read
+  // From the ground truth, whenever it could be read; with a trajectory, its flight figures.
+  std::optional<FlightFigures> flight;
   MapScores map;
   RunCost cost;
 };

@@ -268,6 +268,12 @@ slam::SlamConfig ResolvedSlamConfig(const Scenario& scenario) {
   return c;
 }
 
+sim::WorldModel LoadWorld(const Scenario& scenario) {
+  return sim::WorldModel::Load(
+      scenario.world, scenario.vehicle,
+      scenario.servo_axis == "turn" ? sim::ServoAxis::kTurn : sim::ServoAxis::kNod);
+}
+
 std::string OriginOf(const Scenario& scenario, const std::string& key) {
   const auto it = scenario.origins.find(key);
   return it != scenario.origins.end() ? it->second : scenario.file;

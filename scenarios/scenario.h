@@ -82,6 +82,10 @@ std::string ScenarioKeyReference();
 // The SLAM configuration with the choices that other keys imply filled in.
 slam::SlamConfig ResolvedSlamConfig(const Scenario& scenario);
 
+// The scenario's world with its vehicle, the servo on the scenario's axis: the one model a run
+// flies, scores its maps against and renders. Throws sim::SimError naming the file.
+sim::WorldModel LoadWorld(const Scenario& scenario);
+
 // The origin of a key's value, or the scenario file when it kept its default.
 std::string OriginOf(const Scenario& scenario, const std::string& key);
 

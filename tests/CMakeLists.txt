@@ -10,6 +10,7 @@ add_executable(nodlab_tests
   registration_test.cc
   reversal_vibration_test.cc
   accel_filter_test.cc
+  atomic_file_test.cc
   config_schema_test.cc
   contact_culler_test.cc
   flight_test.cc
@@ -20,10 +21,12 @@ add_executable(nodlab_tests
   local_map_test.cc
   loam_flight_test.cc
   metrics_cli_test.cc
+  metrics_json_test.cc
   map_thinning_test.cc
   report_cli_test.cc
   report_html_test.cc
   map_accuracy_test.cc
+  point_cloud_file_test.cc
   rotor_mixer_test.cc
   run_cli_test.cc
   scan_cli_test.cc
@@ -49,7 +52,7 @@ target_compile_definitions(nodlab_tests PRIVATE
   NODLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   NODLAB_BINARY="$<TARGET_FILE:nodlab>")
 target_link_libraries(nodlab_tests PRIVATE nodlab_cli_lib nodlab_scenario nodlab_sensors nodlab_slam nodlab_sim
-                      nodlab_metrics nodlab_report PkgConfig::STB nlohmann_json::nlohmann_json
+                      nodlab_metrics nodlab_report nodlab_io PkgConfig::STB nlohmann_json::nlohmann_json
                       octomap Catch2::Catch2WithMain)
 target_include_directories(nodlab_tests PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 add_dependencies(nodlab_tests nodlab)

@@ -1,17 +1,20 @@
 // Map scores against hand-counted answers: point distances to a known floor, and an OctoMap
 // built voxel by voxel around a floor that lies inside a layer of voxels (not on their faces).
 #include <cmath>
+#include <filesystem>
 
 #include <catch2/catch.hpp>
 
 #include <octomap/OcTree.h>
 
 #include "cli/map_accuracy.h"
+#include "io/point_cloud_file.h"
 #include "sim/world_model.h"
 #include "tests/test_support.h"
 
 using namespace nodlab;
 using Eigen::Vector3d;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -108,13 +111,28 @@ TEST_CASE("a surface on voxel faces counts in the voxels on both sides", "[map]"
 
 TEST_CASE("a run folder without maps scores nothing, and an unreadable map is named", "[map]") {
   test::TempDir dir;
-  scenario::Scenario s;
-  s.world = dir.Write("floor.xml", FloorWorld());
-  s.vehicle = test::SourcePath("sim/uav_hframe/hframe.xml");
-  const cli::MapAccuracy none = cli::ScoreRunMaps(s, dir.path());
+  const sim::WorldModel world = Load(dir);
+  const cli::MapAccuracy none = cli::ScoreRunMaps(world, dir.path());
   CHECK(!none.map_error);
   CHECK(!none.octomap);
   dir.Write("map.bt", "not an octomap\n");
-  CHECK_THROWS_WITH(cli::ScoreRunMaps(s, dir.path()),
+  CHECK_THROWS_WITH(cli::ScoreRunMaps(world, dir.path()),
                     Catch::Matchers::Contains("map.bt: cannot read the OctoMap"));
+  fs::remove(dir.File("map.bt"));
+  dir.Write("map.pcd", "# .PCD v0.7\nFIELDS x y z\nPOINTS 12\n");
+  CHECK_THROWS_WITH(cli::ScoreRunMaps(world, dir.path()),
+                    dir.File("map.pcd") + ": not a readable PCD point cloud");
+}
+
+TEST_CASE("map.pcd is scored as the run wrote it: each point's distance to the floor", "[map]") {
+  test::TempDir dir;
+  const sim::WorldModel world = Load(dir);
+  // On the floor (z = 0.03), 0.1 m and 0.3 m above it: mean 0.4 / 3 m.
+  io::WritePcd(dir.File("map.pcd"), {{0.5, 0.5, 0.03}, {-1.0, 0.2, 0.13}, {1.0, -1.0, 0.33}});
+  const cli::MapAccuracy scores = cli::ScoreRunMaps(world, dir.path());
+  REQUIRE(scores.map_error);
+  CHECK(scores.map_error->count == 3);
+  CHECK(scores.map_error->mean_m == Approx(0.4 / 3).margin(1e-6));  // float coordinates
+  CHECK(scores.map_error->max_m == Approx(0.3).margin(1e-6));
+  CHECK(!scores.octomap);
 }

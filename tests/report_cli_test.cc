@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/map_files.h"
+#include "io/point_cloud_file.h"
 #include "scenarios/scenario.h"
 #include "tests/test_support.h"
 
@@ -86,8 +86,12 @@ std::vector<Eigen::Vector3d> RoomMap() {
   return points;
 }
 
+// Every key of metrics.json, as `nodlab run` writes them (the README's table).
 nlohmann::json FixtureMetrics(const FixturePaths& f) {
   return {{"environment", "indoor"},
+          {"matched_poses", f.distance_m.size()},
+          {"t_start_s", 0.0},
+          {"t_end_s", 0.05 * (f.distance_m.size() - 1)},
           {"path_length_m", f.distance_m.back()},
           {"end_error_m", f.error_m.back()},
           {"loop_closure_drift_pct", 0.62},
@@ -126,7 +130,7 @@ void WriteFixtureRun(const test::TempDir& dir, bool with_slam) {
   dir.Write("flight.json", "{\"status\": \"landed\", \"sim_time_s\": 45.7}\n");
   if (!with_slam) return;
   dir.Write("estimate.tum", f.estimate);
-  cli::WritePcd(dir.File("map.pcd"), RoomMap());
+  io::WritePcd(dir.File("map.pcd"), RoomMap());
   dir.Write("slam.json",
             "{\"sweeps\": 47, \"odometry_degenerate\": 1, \"mapping_degenerate\": 0}\n");
   dir.Write("metrics.json", FixtureMetrics(f).dump(2));
@@ -297,6 +301,13 @@ TEST_CASE("a missing folder or required file, or a malformed one, is one line an
   CHECK(bad_json.exit_code == 2);
   CHECK_THAT(bad_json.err, Contains(run.File("metrics.json") + ": "));
   CHECK(Count(bad_json.err, "\n") == 1);
+
+  nlohmann::json no_recall = FixtureMetrics(SquareFlight());
+  no_recall.erase("octomap_recall");
+  run.Write("metrics.json", no_recall.dump(2));
+  const test::CliResult missing_key = test::RunNodlab({"report", run.path()});
+  CHECK(missing_key.exit_code == 2);
+  CHECK(missing_key.err == "nodlab: " + run.File("metrics.json") + ": octomap_recall: missing\n");
 
   run.Write("metrics.json", "{}");
   run.Write("estimate.tum", "0 1 2 3 0 0 0 1\n0.25 1 2\n");

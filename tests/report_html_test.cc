@@ -1,20 +1,18 @@
 // The report page's parts: base64 against RFC 4648's vectors, HTML escaping, the summary rows'
-// formatting and verdicts, the page's self-contained structure, and all-or-nothing writing.
+// formatting and verdicts, and the page's self-contained structure.
 #include <catch2/catch.hpp>
 
-#include <filesystem>
+#include <algorithm>
+#include <cmath>
+#include <optional>
 
-#include "metrics/report/atomic_file.h"
 #include "metrics/report/base64.h"
 #include "metrics/report/report_html.h"
 #include "metrics/report/summary_table.h"
-#include "tests/test_support.h"
 
 using namespace nodlab;
 using namespace nodlab::metrics::report;
 using Catch::Matchers::Contains;
-
-namespace fs = std::filesystem;
 
 TEST_CASE("base64 matches RFC 4648's test vectors") {
   CHECK(Base64Encode("") == "");
@@ -36,7 +34,7 @@ TEST_CASE("the summary formats values with units and says 'not available' for mi
   CHECK(FormatValue(3.0, 0, "") == "3");
   CHECK(FormatValue(std::nullopt, 2, "m") == "not available");
 
-  RunMetrics none;
+  const std::optional<metrics::RunMetrics> none;
   CHECK(DriftVerdict(none) == Verdict::kNotAvailable);
   CHECK_THAT(DriftExplanation(none, "indoor"), Contains("no metrics.json"));
   for (const TableRow& row : AccuracyRows(none)) {
@@ -44,13 +42,22 @@ TEST_CASE("the summary formats values with units and says 'not available' for mi
     CHECK(!row.verdict);
   }
 
-  RunMetrics m;
-  m.file_present = true;
-  m.values = {{"loop_closure_drift_pct", 1.234},
-              {"drift_target_pct", 1.0},
-              {"path_length_m", 119.27},
-              {"end_error_m", 1.4718}};
-  m.pass = false;
+  // SLAM off: metrics.json without a trajectory.
+  std::optional<metrics::RunMetrics> m = metrics::RunMetrics{};
+  m->environment = "indoor";
+  m->drift_target_pct = 1.0;
+  CHECK(DriftVerdict(m) == Verdict::kNotAvailable);
+  CHECK(DriftExplanation(m, "indoor") ==
+        "Drift not available: metrics.json has no loop_closure_drift_pct.");
+  CHECK(AccuracyRows(m).front().target == "≤ 1.00 %");
+
+  metrics::TrajectoryMetrics t;
+  t.loop_closure_drift_pct = 1.234;
+  t.path_length_m = 119.27;
+  t.end_error_m = 1.4718;
+  t.ate_rmse_aligned_m = std::nan("");  // null in metrics.json: not computed
+  t.pass = false;
+  m->trajectory = t;
   CHECK(DriftVerdict(m) == Verdict::kFail);
   CHECK(DriftExplanation(m, "indoor") ==
         "Loop-closure drift 1.23 % of the path (119.3 m flown, end error 1.472 m); indoor target "
@@ -60,7 +67,14 @@ TEST_CASE("the summary formats values with units and says 'not available' for mi
   CHECK(drift.target == "≤ 1.00 %");
   REQUIRE(drift.verdict);
   CHECK(*drift.verdict == Verdict::kFail);
-  m.pass = true;
+  const std::vector<TableRow> rows = AccuracyRows(m);
+  const auto aligned = std::find_if(rows.begin(), rows.end(), [](const TableRow& row) {
+    return row.quantity == "ATE RMSE, after rigid alignment";
+  });
+  REQUIRE(aligned != rows.end());
+  CHECK(aligned->value == "not available");
+  CHECK(rows[1].value == "1.472 m");  // end position error
+  m->trajectory->pass = true;
   CHECK(DriftVerdict(m) == Verdict::kPass);
 }
 
@@ -81,20 +95,4 @@ TEST_CASE("the page is self-contained: inline style and SVG, the PNG as a data U
   CHECK(html.find("<script") == std::string::npos);
   CHECK(html.find("http://") == std::string::npos);
   CHECK(html.find("https://") == std::string::npos);
-}
-
-TEST_CASE("a file is written whole or not at all") {
-  test::TempDir dir;
-  const std::string path = dir.File("report.html");
-  WriteFileAtomically(path, "first version, longer than the second");
-  WriteFileAtomically(path, "second");
-  CHECK(test::ReadFile(path) == "second");
-  CHECK_THROWS_WITH(WriteFileAtomically(dir.File("no/such/folder/report.html"), "x"),
-                    Contains("no/such/folder/report.html: cannot create"));
-  int entries = 0;
-  for (const auto& entry : fs::directory_iterator(dir.path())) {
-    CHECK(entry.path().filename() == "report.html");  // no temporary left behind
-    ++entries;
-  }
-  CHECK(entries == 1);
 }

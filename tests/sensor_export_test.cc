@@ -145,7 +145,7 @@ TEST_CASE("run --export writes the SLAM's sweeps raw, and the true poses put the
     CHECK(std::count(files.begin(), files.end(), f) == 1);
   }
   for (const std::string& f : files) {
-    CHECK(f.find(".part") == std::string::npos);
+    CHECK(f.find(".tmp-") == std::string::npos);  // every file renamed into place
     CHECK(test::ReadFile(ex + f) == test::ReadFile(dir.File("b/export/") + f));
   }
   CHECK(test::ReadFile(ex + "imu.csv").rfind("t_s,gyro_x_radps,", 0) == 0);
@@ -224,7 +224,7 @@ TEST_CASE("run --export writes the SLAM's sweeps raw, and the true poses put the
 
   // The same run's maps scored against the same truth.
   const scenario::Scenario scenario = scenario::LoadScenario(dir.File("a/scenario.yaml"), {});
-  const cli::MapAccuracy scores = cli::ScoreRunMaps(scenario, dir.File("a"));
+  const cli::MapAccuracy scores = cli::ScoreRunMaps(scenario::LoadWorld(scenario), dir.File("a"));
   REQUIRE(scores.map_error);
   CHECK(scores.map_error->count == static_cast<uint64_t>(slam["map_edge_points"].get<int>() +
                                                          slam["map_plane_points"].get<int>()));

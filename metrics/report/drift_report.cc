@@ -3,8 +3,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <optional>
 
-#include "metrics/report/atomic_file.h"
+#include "io/atomic_file.h"
+
 #include "metrics/report/error_figures.h"
 #include "metrics/report/map_figures.h"
 #include "metrics/report/report_html.h"
@@ -36,13 +39,14 @@ double Yaw(const Eigen::Quaterniond& q) {
                     1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
 }
 
-// The vehicle resting at its take-off point in the world, from behind and above.
-std::string TakeoffPng(const scenario::Scenario& s, const RunFolder& run, std::string& caption) {
-  std::unique_ptr<sim::WorldModel> world;
+// The vehicle resting at its take-off point in the world, from behind and above. The world is
+// loaded from the scenario unless the caller has it.
+std::string TakeoffPng(const scenario::Scenario& s, const RunFolder& run,
+                       const sim::WorldModel* world, std::string& caption) {
+  std::optional<sim::WorldModel> loaded;
   std::unique_ptr<sim::Simulation> simulation;
   try {
-    world = std::make_unique<sim::WorldModel>(sim::WorldModel::Load(
-        s.world, s.vehicle, s.servo_axis == "turn" ? sim::ServoAxis::kTurn : sim::ServoAxis::kNod));
+    if (!world) world = &loaded.emplace(scenario::LoadWorld(s));
     simulation = std::make_unique<sim::Simulation>(*world, s.flight);
   } catch (const sim::SimError& e) {
     throw ReportInputError(run.scenario_yaml_path + ": world: " + e.what());
@@ -72,10 +76,10 @@ void AddFigure(ReportHtml& page, const std::string& heading, const FigureResult&
 
 }  // namespace
 
-std::string BuildDriftReport(const std::string& run_dir) {
+std::string BuildDriftReport(const std::string& run_dir, const sim::WorldModel* world) {
   const RunFolder run = LoadRunFolder(run_dir);
   const scenario::Scenario s = LoadRunScenario(run);
-  const std::string environment = run.metrics.environment.value_or(s.environment);
+  const std::string environment = run.metrics ? run.metrics->environment : s.environment;
   ReportHtml page("Drift report: " + run.name + " (" + environment + ")",
                   "world " + fs::path(s.world).filename().string() + ", environment " +
                       environment + ", seed " + std::to_string(s.seed) + ", SLAM " +
@@ -99,14 +103,15 @@ std::string BuildDriftReport(const std::string& run_dir) {
             "All map points seen along +y, coloured by height, with both trajectories. Equal "
             "scale on both axes.");
   std::string caption;
-  const std::string png = TakeoffPng(s, run, caption);
+  const std::string png = TakeoffPng(s, run, world, caption);
   page.AddPng("The vehicle at take-off", png, caption);
   return page.Render();
 }
 
-size_t WriteDriftReport(const std::string& run_dir, const std::string& out_path) {
-  const std::string html = BuildDriftReport(run_dir);
-  WriteFileAtomically(out_path, html);
+size_t WriteDriftReport(const std::string& run_dir, const std::string& out_path,
+                        const sim::WorldModel* world) {
+  const std::string html = BuildDriftReport(run_dir, world);
+  io::WriteFileAtomically(out_path, html);
   return html.size();
 }
 

@@ -1,8 +1,6 @@
 #include "metrics/report/error_figures.h"
 
-#include <cmath>
 #include <cstdio>
-#include <limits>
 
 #include "metrics/metrics_keys.h"
 #include "metrics/report/gnuplot_figure.h"
@@ -11,7 +9,6 @@ namespace nodlab::metrics::report {
 namespace {
 
 constexpr int kWidthPx = 1000;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string Fixed(double v, int decimals) {
   char text[48];
@@ -19,8 +16,8 @@ std::string Fixed(double v, int decimals) {
   return text;
 }
 
-std::string WithoutMetrics(const RunMetrics& m) {
-  return m.file_present ? "metrics.json has no " : "the run folder has no metrics.json, so no ";
+std::string WithoutMetrics(const std::optional<RunMetrics>& m) {
+  return m ? "metrics.json has no " : "the run folder has no metrics.json, so no ";
 }
 
 void DrawPanel(GnuplotFigure& figure, int value_column, const std::string& ylabel,
@@ -36,13 +33,17 @@ void DrawPanel(GnuplotFigure& figure, int value_column, const std::string& ylabe
 
 }  // namespace
 
-FigureResult ErrorVsDistanceFigure(const RunMetrics& m) {
-  if (m.distance_m.empty()) {
+FigureResult ErrorVsDistanceFigure(const std::optional<RunMetrics>& m) {
+  const TrajectoryMetrics* trajectory = TrajectoryOf(m);
+  if (!trajectory || trajectory->error_vs_distance.distance_m.empty()) {
     return FigureResult::Unavailable(WithoutMetrics(m) + keys::kErrorVsDistance);
   }
+  const ErrorSeries& series = trajectory->error_vs_distance;
   GnuplotFigure figure;
   DataTable curve(2);
-  for (size_t i = 0; i < m.distance_m.size(); ++i) curve.AddRow({m.distance_m[i], m.error_m[i]});
+  for (size_t i = 0; i < series.distance_m.size(); ++i) {
+    curve.AddRow({series.distance_m[i], series.error_m[i]});
+  }
   figure.Data("ERROR", curve);
   figure.Command("set xlabel 'distance travelled [m]'");
   figure.Command("set ylabel 'position error [m]'");
@@ -52,7 +53,7 @@ FigureResult ErrorVsDistanceFigure(const RunMetrics& m) {
   figure.Command("set yrange [0:*]");
   std::string plots = "$ERROR using 1:2 with lines lw 2 lc rgb '" + std::string(kEstimateColour) +
                       "' title '|estimate - ground truth|'";
-  if (const std::optional<double> target = m.Get(keys::kDriftTargetPct)) {
+  if (const std::optional<double> target = DriftTargetOf(m)) {
     plots += ", x * " + Fixed(*target / 100.0, 6) + " with lines dt 2 lw 1.5 lc rgb '#c62828' " +
              "title 'drift target, " + Fixed(*target, 2) + " % of distance'";
   }
@@ -60,13 +61,16 @@ FigureResult ErrorVsDistanceFigure(const RunMetrics& m) {
   return {figure.RenderSvg(kWidthPx, 420, "error_"), ""};
 }
 
-FigureResult SegmentErrorFigure(const RunMetrics& m) {
-  if (m.segments.empty()) return FigureResult::Unavailable(WithoutMetrics(m) + keys::kSegments);
+FigureResult SegmentErrorFigure(const std::optional<RunMetrics>& m) {
+  const TrajectoryMetrics* trajectory = TrajectoryOf(m);
+  if (!trajectory || trajectory->segments.empty()) {
+    return FigureResult::Unavailable(WithoutMetrics(m) + keys::kSegments);
+  }
   GnuplotFigure figure;
   DataTable segments(4);
-  for (const SegmentError& s : m.segments) {
-    segments.AddRow({s.length_m, s.trans_pct.value_or(kNaN), s.rot_deg_per_m.value_or(kNaN),
-                     s.count.value_or(0.0)});
+  // A figure metrics.json holds as null is NaN here, which gnuplot leaves out.
+  for (const SegmentError& s : trajectory->segments) {
+    segments.AddRow({s.length_m, s.trans_pct, s.rot_deg_per_m, static_cast<double>(s.count)});
   }
   figure.Data("SEGMENTS", segments);
   figure.Command("set multiplot layout 1,2");
@@ -76,7 +80,7 @@ FigureResult SegmentErrorFigure(const RunMetrics& m) {
   figure.Command("set offsets graph 0.08, graph 0.08, graph 0.2, 0");
   figure.Command("set yrange [0:*]");
   std::string target_line;
-  if (const std::optional<double> target = m.Get(keys::kDriftTargetPct)) {
+  if (const std::optional<double> target = DriftTargetOf(m)) {
     target_line = ", " + Fixed(*target, 4) + " with lines dt 2 lw 1.5 lc rgb '#c62828' title " +
                   "'drift target, " + Fixed(*target, 2) + " %'";
   }

@@ -4,14 +4,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include <pcl/common/io.h>
-#include <pcl/console/print.h>
-#include <pcl/io/pcd_io.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
 #include <nlohmann/json.hpp>
 
-#include "metrics/metrics_keys.h"
+#include "io/point_cloud_file.h"
+#include "metrics/metrics_json.h"
 #include "metrics/trajectory_error.h"
 #include "metrics/tum_trajectory.h"
 
@@ -39,53 +35,6 @@ std::optional<json> ReadJson(const fs::path& path) {
   }
 }
 
-std::vector<double> Numbers(const json& array, const std::string& what) {
-  std::vector<double> v;
-  if (!array.is_array()) throw ReportInputError(what + ": expected an array of numbers");
-  for (const json& x : array) {
-    if (!x.is_number()) throw ReportInputError(what + ": expected an array of numbers");
-    v.push_back(x.get<double>());
-  }
-  return v;
-}
-
-RunMetrics ParseMetrics(const json& j, const std::string& path) {
-  RunMetrics m;
-  m.file_present = true;
-  for (const auto& [key, value] : j.items()) {
-    if (value.is_number()) m.values[key] = value.get<double>();
-  }
-  if (j.contains(keys::kPass) && j[keys::kPass].is_boolean()) m.pass = j[keys::kPass].get<bool>();
-  if (j.contains(keys::kEnvironment) && j[keys::kEnvironment].is_string()) {
-    m.environment = j[keys::kEnvironment].get<std::string>();
-  }
-  if (j.contains(keys::kSegments) && j[keys::kSegments].is_array()) {
-    for (const json& s : j[keys::kSegments]) {
-      const std::optional<double> length =
-          s.is_object() ? NumberAt(s, keys::kSegmentLengthM) : std::nullopt;
-      if (!length) {
-        throw ReportInputError(path + ": " + keys::kSegments + ": each needs a number " +
-                               keys::kSegmentLengthM);
-      }
-      m.segments.push_back({*length, NumberAt(s, keys::kSegmentTransPct),
-                            NumberAt(s, keys::kSegmentRotDegPerM),
-                            NumberAt(s, keys::kSegmentCount)});
-    }
-  }
-  const auto curve = j.find(keys::kErrorVsDistance);
-  if (curve != j.end() && curve->is_object() && curve->contains(keys::kDistanceM) &&
-      curve->contains(keys::kErrorM)) {
-    const std::string where = path + ": " + keys::kErrorVsDistance;
-    m.distance_m = Numbers((*curve)[keys::kDistanceM], where + "." + keys::kDistanceM);
-    m.error_m = Numbers((*curve)[keys::kErrorM], where + "." + keys::kErrorM);
-    if (m.distance_m.size() != m.error_m.size()) {
-      throw ReportInputError(where + ": " + keys::kDistanceM + " and " + keys::kErrorM +
-                             " differ in length");
-    }
-  }
-  return m;
-}
-
 // The poses of a TUM file, read as `nodlab metrics` reads them; its one-line error in the report's
 // type.
 std::vector<StampedPose> ReadPoses(const fs::path& path) {
@@ -96,34 +45,37 @@ std::vector<StampedPose> ReadPoses(const fs::path& path) {
   }
 }
 
-std::vector<Eigen::Vector3f> ReadPcd(const std::string& path) {
-  // PCL reports its own errors on stderr; ours name the file in one line instead.
-  const pcl::console::VERBOSITY_LEVEL level = pcl::console::getVerbosityLevel();
-  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-  pcl::PCLPointCloud2 header;
-  pcl::PCDReader reader;
-  const bool header_ok = reader.readHeader(path, header) == 0;
-  pcl::PointCloud<pcl::PointXYZ> cloud;
-  const bool empty = header_ok && header.width * header.height == 0;
-  const bool ok = header_ok && (empty || reader.read(path, cloud) == 0);
-  pcl::console::setVerbosityLevel(level);
-  if (!ok) throw ReportInputError(path + ": not a readable PCD point cloud");
-  std::vector<Eigen::Vector3f> points;
-  points.reserve(cloud.size());
-  for (const pcl::PointXYZ& p : cloud) {
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) {
-      points.emplace_back(p.x, p.y, p.z);
-    }
+// map.pcd's points as the figures draw them (float, as the file stores them).
+std::vector<Eigen::Vector3f> ReadMapPoints(const std::string& path) {
+  std::vector<Eigen::Vector3d> points;
+  try {
+    points = io::ReadPcd(path);
+  } catch (const std::runtime_error& e) {
+    throw ReportInputError(e.what());
   }
-  return points;
+  std::vector<Eigen::Vector3f> points_f;
+  points_f.reserve(points.size());
+  for (const Eigen::Vector3d& p : points) points_f.push_back(p.cast<float>());
+  return points_f;
+}
+
+RunMetrics ReadMetrics(const json& j, const std::string& path) {
+  try {
+    return RunMetricsFromJson(j);
+  } catch (const MetricsJsonError& e) {
+    throw ReportInputError(path + ": " + e.what());
+  }
 }
 
 }  // namespace
 
-std::optional<double> RunMetrics::Get(const std::string& key) const {
-  const auto it = values.find(key);
-  if (it == values.end()) return std::nullopt;
-  return it->second;
+const TrajectoryMetrics* TrajectoryOf(const std::optional<RunMetrics>& metrics) {
+  return metrics && metrics->trajectory ? &*metrics->trajectory : nullptr;
+}
+
+std::optional<double> DriftTargetOf(const std::optional<RunMetrics>& metrics) {
+  if (!metrics || !std::isfinite(metrics->drift_target_pct)) return std::nullopt;
+  return metrics->drift_target_pct;
 }
 
 RunFolder LoadRunFolder(const std::string& dir) {
@@ -145,11 +97,11 @@ RunFolder LoadRunFolder(const std::string& dir) {
     run.estimate = ReadPoses(root / "estimate.tum");
   }
   if (fs::exists(root / "map.pcd")) {
-    run.map_points_world = ReadPcd((root / "map.pcd").string());
+    run.map_points_world = ReadMapPoints((root / "map.pcd").string());
     run.has_map = true;
   }
   if (const std::optional<json> m = ReadJson(root / "metrics.json")) {
-    run.metrics = ParseMetrics(*m, (root / "metrics.json").string());
+    run.metrics = ReadMetrics(*m, (root / "metrics.json").string());
   }
   if (const std::optional<json> f = ReadJson(root / "flight.json")) {
     if (f->contains("status") && (*f)["status"].is_string()) {

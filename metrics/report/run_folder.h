@@ -3,7 +3,6 @@
 // off, metrics not computed) and the report then says "not available".
 #pragma once
 
-#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -11,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "metrics/run_metrics.h"
 #include "metrics/trajectory.h"
 
 namespace nodlab::metrics::report {
@@ -21,24 +21,6 @@ class ReportInputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-struct SegmentError {
-  double length_m = 0.0;
-  std::optional<double> trans_pct, rot_deg_per_m;
-  std::optional<double> count;
-};
-
-// metrics.json. Numbers that are null or absent are absent from `values`.
-struct RunMetrics {
-  bool file_present = false;
-  std::map<std::string, double> values;
-  std::optional<bool> pass;
-  std::optional<std::string> environment;
-  std::vector<SegmentError> segments;
-  std::vector<double> distance_m, error_m;  // position error against distance travelled
-
-  std::optional<double> Get(const std::string& key) const;
-};
-
 struct RunFolder {
   std::string dir;
   std::string name;  // the folder's own name: runs/<scenario name> unless --out chose another
@@ -47,14 +29,20 @@ struct RunFolder {
   std::vector<StampedPose> estimate;              // empty without estimate.tum
   std::vector<Eigen::Vector3f> map_points_world;  // empty without map.pcd
   bool has_map = false;
-  RunMetrics metrics;
+  std::optional<RunMetrics> metrics;  // metrics.json (RunMetricsFromJson); nullopt without it
   std::optional<std::string> flight_status;            // flight.json "status"
   std::optional<double> slam_sweeps, slam_degenerate;  // slam.json counts
 };
 
+// metrics.json's trajectory part: null without the file or without a trajectory (SLAM off, the
+// flight did not land).
+const TrajectoryMetrics* TrajectoryOf(const std::optional<RunMetrics>& metrics);
+// metrics.json's drift target [%]: nullopt without the file or when it is null.
+std::optional<double> DriftTargetOf(const std::optional<RunMetrics>& metrics);
+
 // Throws ReportInputError naming the folder or file when the folder, ground_truth.tum or
 // scenario.yaml is missing, or when a file present is malformed (a TUM file: ReadTum's message,
-// naming the file and line).
+// naming the file and line; metrics.json: the file and the key).
 RunFolder LoadRunFolder(const std::string& dir);
 
 }  // namespace nodlab::metrics::report

@@ -1,5 +1,6 @@
 #include "metrics/report/summary_table.h"
 
+#include <cmath>
 #include <cstddef>
 #include <cstdio>
 
@@ -16,45 +17,88 @@ std::string Number(double value, int decimals) {
   return text;
 }
 
-// A number of metrics.json as a table row: what it is, its key, its format.
+// A figure metrics.json holds as null (not computed) is not available.
+std::optional<double> Known(double value) {
+  return std::isfinite(value) ? std::optional<double>(value) : std::nullopt;
+}
+std::optional<double> Known(const std::optional<double>& value) {
+  return value ? Known(*value) : std::nullopt;
+}
+
+// The part of metrics.json a figure is in; null without the file or without that part.
+template <typename Part>
+const Part* PartOf(const std::optional<RunMetrics>& m);
+template <>
+const TrajectoryMetrics* PartOf(const std::optional<RunMetrics>& m) {
+  return TrajectoryOf(m);
+}
+template <>
+const FlightFigures* PartOf(const std::optional<RunMetrics>& m) {
+  return m && m->flight ? &*m->flight : nullptr;
+}
+template <>
+const MapScores* PartOf(const std::optional<RunMetrics>& m) {
+  return m ? &m->map : nullptr;
+}
+template <>
+const RunCost* PartOf(const std::optional<RunMetrics>& m) {
+  return m ? &m->cost : nullptr;
+}
+
+template <typename Member>
+struct PartOfMember;
+template <typename Part, typename Value>
+struct PartOfMember<Value Part::*> {
+  using type = Part;
+};
+
+// One figure of metrics.json, named by its field: Figure<&TrajectoryMetrics::ate_rmse_m>.
+template <auto kField>
+std::optional<double> Figure(const std::optional<RunMetrics>& m) {
+  const auto* part = PartOf<typename PartOfMember<decltype(kField)>::type>(m);
+  return part ? Known(part->*kField) : std::nullopt;
+}
+
+// A figure of metrics.json as a table row: what it is, where it is, its format.
 struct MetricRow {
   const char* quantity;
-  const char* key;
+  std::optional<double> (*value)(const std::optional<RunMetrics>&);
   int decimals;
   const char* unit;  // "" for a ratio
 };
 
 // The accuracy table after its first row, the drift, which has a target and a verdict.
 constexpr MetricRow kAccuracyRows[] = {
-    {"end position error", keys::kEndErrorM, 3, "m"},
-    {"path length", keys::kPathLengthM, 1, "m"},
-    {"ATE RMSE", keys::kAteRmseM, 3, "m"},
-    {"ATE RMSE, after rigid alignment", keys::kAteRmseAlignedM, 3, "m"},
-    {"RPE translation", keys::kRpeTransPct, 2, "%"},
-    {"RPE rotation", keys::kRpeRotDegPerM, 4, "deg/m"},
-    {"yaw drift", keys::kYawDriftDeg, 2, "deg"},
-    {"map error, mean", keys::kMapErrorMeanM, 3, "m"},
-    {"map error, 95th percentile", keys::kMapErrorP95M, 3, "m"},
-    {"OctoMap precision", keys::kOctomapPrecision, 3, ""},
-    {"OctoMap recall", keys::kOctomapRecall, 3, ""},
+    {"end position error", Figure<&TrajectoryMetrics::end_error_m>, 3, "m"},
+    {"path length", Figure<&TrajectoryMetrics::path_length_m>, 1, "m"},
+    {"ATE RMSE", Figure<&TrajectoryMetrics::ate_rmse_m>, 3, "m"},
+    {"ATE RMSE, after rigid alignment", Figure<&TrajectoryMetrics::ate_rmse_aligned_m>, 3, "m"},
+    {"RPE translation", Figure<&TrajectoryMetrics::rpe_trans_pct>, 2, "%"},
+    {"RPE rotation", Figure<&TrajectoryMetrics::rpe_rot_deg_per_m>, 4, "deg/m"},
+    {"yaw drift", Figure<&TrajectoryMetrics::yaw_drift_deg>, 2, "deg"},
+    {"map error, mean", Figure<&MapScores::map_error_mean_m>, 3, "m"},
+    {"map error, 95th percentile", Figure<&MapScores::map_error_p95_m>, 3, "m"},
+    {"OctoMap precision", Figure<&MapScores::octomap_precision>, 3, ""},
+    {"OctoMap recall", Figure<&MapScores::octomap_recall>, 3, ""},
 };
 
 // The flight and cost table between the flight's status and the SLAM counts of slam.json.
 constexpr MetricRow kFlightAndCostRows[] = {
-    {"max speed", keys::kMaxSpeedMps, 2, "m/s"},
-    {"max turn rate", keys::kMaxTurnRateRadps, 2, "rad/s"},
-    {"sim time", keys::kSimTimeS, 1, "s"},
-    {"wall time", keys::kWallTimeS, 1, "s"},
-    {"real-time factor", keys::kRealtimeFactor, 1, "× real time"},
-    {"SLAM CPU", keys::kSlamCpuS, 1, "s"},
-    {"peak RSS", keys::kPeakRssMb, 0, "MB"},
+    {"max speed", Figure<&FlightFigures::max_speed_mps>, 2, "m/s"},
+    {"max turn rate", Figure<&FlightFigures::max_turn_rate_radps>, 2, "rad/s"},
+    {"sim time", Figure<&RunCost::sim_time_s>, 1, "s"},
+    {"wall time", Figure<&RunCost::wall_time_s>, 1, "s"},
+    {"real-time factor", Figure<&RunCost::realtime_factor>, 1, "× real time"},
+    {"SLAM CPU", Figure<&RunCost::slam_cpu_s>, 1, "s"},
+    {"peak RSS", Figure<&RunCost::peak_rss_mb>, 0, "MB"},
 };
 
 template <std::size_t N>
-void AddRows(const RunMetrics& m, const MetricRow (&rows)[N], std::vector<TableRow>* table) {
+void AddRows(const std::optional<RunMetrics>& m, const MetricRow (&rows)[N],
+             std::vector<TableRow>* table) {
   for (const MetricRow& row : rows) {
     table->push_back(
-        {row.quantity, FormatValue(m.Get(row.key), row.decimals, row.unit), "", std::nullopt});
+        {row.quantity, FormatValue(row.value(m), row.decimals, row.unit), "", std::nullopt});
   }
 }
 
@@ -65,36 +109,31 @@ std::string FormatValue(std::optional<double> value, int decimals, const std::st
   return unit.empty() ? Number(*value, decimals) : Number(*value, decimals) + " " + unit;
 }
 
-Verdict DriftVerdict(const RunMetrics& metrics) {
-  if (!metrics.pass) return Verdict::kNotAvailable;
-  return *metrics.pass ? Verdict::kPass : Verdict::kFail;
+Verdict DriftVerdict(const std::optional<RunMetrics>& metrics) {
+  if (!metrics || !metrics->trajectory) return Verdict::kNotAvailable;
+  return metrics->trajectory->pass ? Verdict::kPass : Verdict::kFail;
 }
 
-std::string DriftExplanation(const RunMetrics& m, const std::string& environment) {
-  if (!m.file_present) return "Drift not available: the run folder has no metrics.json.";
-  const std::optional<double> drift = m.Get(keys::kLoopClosureDriftPct);
-  const std::optional<double> target = m.Get(keys::kDriftTargetPct);
+std::string DriftExplanation(const std::optional<RunMetrics>& m, const std::string& environment) {
+  if (!m) return "Drift not available: the run folder has no metrics.json.";
+  const std::optional<double> drift = Figure<&TrajectoryMetrics::loop_closure_drift_pct>(m);
   if (!drift) {
     return std::string("Drift not available: metrics.json has no ") + keys::kLoopClosureDriftPct +
            ".";
   }
   std::string line = "Loop-closure drift " + Number(*drift, 2) + " % of the path";
-  if (const std::optional<double> path = m.Get(keys::kPathLengthM)) {
-    line += " (" + Number(*path, 1) + " m flown";
-    if (const std::optional<double> end = m.Get(keys::kEndErrorM)) {
-      line += ", end error " + Number(*end, 3) + " m";
-    }
-    line += ")";
-  }
-  if (target) {
+  line += " (" + Number(m->trajectory->path_length_m, 1) + " m flown";
+  line += ", end error " + Number(m->trajectory->end_error_m, 3) + " m)";
+  if (const std::optional<double> target = DriftTargetOf(m)) {
     line += "; " + environment + " target " + Number(*target, 2) + " %";
   }
   return line + ".";
 }
 
-std::vector<TableRow> AccuracyRows(const RunMetrics& m) {
-  const std::optional<double> target = m.Get(keys::kDriftTargetPct);
-  TableRow drift = {"loop-closure drift", FormatValue(m.Get(keys::kLoopClosureDriftPct), 2, "%"),
+std::vector<TableRow> AccuracyRows(const std::optional<RunMetrics>& m) {
+  const std::optional<double> target = DriftTargetOf(m);
+  TableRow drift = {"loop-closure drift",
+                    FormatValue(Figure<&TrajectoryMetrics::loop_closure_drift_pct>(m), 2, "%"),
                     target ? "≤ " + Number(*target, 2) + " %" : kNotAvailable, std::nullopt};
   if (DriftVerdict(m) != Verdict::kNotAvailable) drift.verdict = DriftVerdict(m);
   std::vector<TableRow> rows = {drift};
@@ -102,7 +141,7 @@ std::vector<TableRow> AccuracyRows(const RunMetrics& m) {
   return rows;
 }
 
-std::vector<TableRow> FlightAndCostRows(const RunMetrics& m, const RunFolder& run) {
+std::vector<TableRow> FlightAndCostRows(const std::optional<RunMetrics>& m, const RunFolder& run) {
   std::vector<TableRow> rows = {
       {"flight", run.flight_status.value_or(kNotAvailable), "landed", std::nullopt}};
   if (run.flight_status) {

@@ -14,12 +14,16 @@ namespace nodlab::metrics::report {
 // The value with `decimals` decimals and the unit after a space, or "not available".
 std::string FormatValue(std::optional<double> value, int decimals, const std::string& unit);
 
-// PASS or FAIL from metrics.json's "pass", not available without it.
-Verdict DriftVerdict(const RunMetrics& metrics);
-// The line under the banner: drift against its target, with path length and end error.
-std::string DriftExplanation(const RunMetrics& metrics, const std::string& environment);
+// metrics is the run's metrics.json, nullopt without the file.
 
-std::vector<TableRow> AccuracyRows(const RunMetrics& metrics);
-std::vector<TableRow> FlightAndCostRows(const RunMetrics& metrics, const RunFolder& run);
+// PASS or FAIL from metrics.json's "pass", not available without it or without a trajectory.
+Verdict DriftVerdict(const std::optional<RunMetrics>& metrics);
+// The line under the banner: drift against its target, with path length and end error.
+std::string DriftExplanation(const std::optional<RunMetrics>& metrics,
+                             const std::string& environment);
+
+std::vector<TableRow> AccuracyRows(const std::optional<RunMetrics>& metrics);
+std::vector<TableRow> FlightAndCostRows(const std::optional<RunMetrics>& metrics,
+                                        const RunFolder& run);
 
 }  // namespace nodlab::metrics::report
