@@ -5,7 +5,6 @@
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/common/io.h>
-#include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -14,20 +13,6 @@
 
 namespace nodlab::io {
 namespace {
-
-// PCL reports its own errors on stderr; ours name the file in one line instead.
-class QuietPcl {
- public:
-  QuietPcl() : saved_(pcl::console::getVerbosityLevel()) {
-    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-  }
-  ~QuietPcl() { pcl::console::setVerbosityLevel(saved_); }
-  QuietPcl(const QuietPcl&) = delete;
-  QuietPcl& operator=(const QuietPcl&) = delete;
-
- private:
-  pcl::console::VERBOSITY_LEVEL saved_;
-};
 
 // False when the file is missing, not a PCD with x y z fields, or cut short. PCL's header reader
 // accepts any text as a cloud of no fields and no points, hence the check for the fields; and it

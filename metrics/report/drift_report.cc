@@ -7,7 +7,6 @@
 #include <optional>
 
 #include "io/atomic_file.h"
-
 #include "metrics/report/error_figures.h"
 #include "metrics/report/map_figures.h"
 #include "metrics/report/report_html.h"
