@@ -42,6 +42,17 @@ TEST_CASE("every shipped world loads with the vehicle") {
   }
 }
 
+TEST_CASE("every held-out validation world loads with the vehicle") {
+  // Floors the SLAM was not developed on (README, "Held-out floors"); the atrium's floor is a slab
+  // of boxes round its void, so no geom is called "floor" there.
+  for (const char* name : {"office_long_corridor", "warehouse_aisles", "atrium_floor"}) {
+    const sim::WorldModel w =
+        sim::WorldModel::Load(test::SourcePath("sim/worlds/") + name + ".xml", kVehicle);
+    CHECK(w.model()->ngeom > 40);
+    CHECK(mj_name2id(w.model(), mjOBJ_BODY, "uav") >= 0);
+  }
+}
+
 TEST_CASE("meshes from binary STL and OBJ load, relative to the world file") {
   test::TempDir dir;
   dir.Write("meshes/tet.stl", BinaryStlTetrahedron());
