@@ -50,6 +50,10 @@ TEST_CASE("gate: a short outdoor leg meets its budgets", "[gate]") {
   CheckGate("scenarios/gates/outdoor_short.yaml");
 }
 
+TEST_CASE("gate: a short leg of a held-out floor (the atrium) meets its budgets", "[gate]") {
+  CheckGate("scenarios/gates/heldout_atrium.yaml");
+}
+
 TEST_CASE("gate: a regressed SLAM fails the room-turn gate with exit code 4", "[gate]") {
   test::TempDir dir;
   const test::CliResult run =
