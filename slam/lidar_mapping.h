@@ -39,6 +39,10 @@ struct MappingConfig {
   // downsizes the current cloud too) [m].
   double sweep_edge_voxel_m = 0.1;
   double sweep_plane_voxel_m = 0.2;
+  // A feature that has moved less than this in the world since its map neighbours were last
+  // looked up keeps the line or plane they gave, as LOAM's odometry keeps its correspondences for
+  // several iterations; far below the map's voxel sizes, so it is the same patch of surface [m].
+  double rematch_distance_m = 0.02;
   // Fewer correspondences than this and the sweep is degenerate: the prior is kept.
   int min_correspondences = 50;
   // Priors, weighed against the correspondences: those are not independent (one de-skew, one
@@ -93,12 +97,20 @@ class LidarMapping {
     const LocalMap& edges;
     const LocalMap& planes;
   };
+  // Per feature (edges, then planes) of one registration: where it lay when its neighbours were
+  // last looked up, and what they gave (anchor and axis in the world).
+  struct Memo {
+    enum class State : signed char { kUnknown, kNone, kFound };
+    std::vector<State> state;
+    std::vector<Eigen::Vector3d> queried_world;
+    std::vector<Correspondence> found_world;
+  };
   std::vector<Correspondence> Match(const SweepFeatures& sweep, double t0_s, double t1_s,
                                     const Pose3& T_world_start, const Vector12d& ex,
-                                    const Local& map, MappingReport* report) const;
+                                    const Local& map, Memo* memo, MappingReport* report) const;
   Vector12d RegisterFrom(const SweepFeatures& sweep, double t0_s, double t1_s,
                          const Pose3& T_world_start, const Vector6d& x0, const MotionPrior& prior,
-                         const Local& map, int rounds, MappingReport* report,
+                         const Local& map, int rounds, Memo* memo, MappingReport* report,
                          const Vector12d* start = nullptr) const;
   Vector12d PriorMean(const MotionPrior& prior) const;
   Matrix12d PriorInformation(size_t correspondences, const MotionPrior& prior) const;

@@ -39,7 +39,12 @@ struct OdometryConfig {
   int neighbour_lines = 3;
   // Farthest a correspondence may be [m].
   double max_match_distance_m = 1.0;
-  LmConfig lm{6};
+  // A direction counts as constrained only when the correspondences give it, on average, 2% of
+  // what one correspondence along it would (LmConfig::degenerate_eigenvalue); below that, as
+  // along a corridor, a few door-frame matches would decide it and one wrong match slides the
+  // estimate, so it keeps the guess, which the IMU carries. (2e-3 let seed 2 of the indoor loop at
+  // 2 m/s slide 9 m along corridor_north.)
+  LmConfig lm{6, 1e-4, 1.0, 0.05, 0.02};
 };
 
 struct OdometryReport {
