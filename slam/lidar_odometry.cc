@@ -25,57 +25,89 @@ void LidarOdometry::SetReference(const ProjectedSweep& reference) {
   plane_tree_ = KdTree(reference.planes);
   edge_lines_ = reference.edge_lines;
   plane_lines_ = reference.plane_lines;
+  kept_edges_ = Kept{};
+  kept_planes_ = Kept{};
+}
+
+// Eq. (2)'s line for the edge point p, queried at q: its nearest reference edge j and the nearest
+// edge l on a neighbouring scan line.
+bool LidarOdometry::EdgeAt(const Eigen::Vector3d& q, const Eigen::Vector3d& p,
+                           Correspondence* c) const {
+  // Bounded searches: candidates beyond the match distance would be rejected anyway.
+  int idx[kMaxCandidates];
+  double d2[kMaxCandidates];
+  const double max2 = config_.max_match_distance_m * config_.max_match_distance_m;
+  const int n = edge_tree_.NearestWithin(q, config_.candidates, max2, idx, d2);
+  if (n < 2) return false;
+  const int line_j = edge_lines_[idx[0]];
+  for (int k = 1; k < n; ++k) {
+    const int line = edge_lines_[idx[k]];
+    if (line == line_j || std::abs(line - line_j) > config_.neighbour_lines) continue;
+    *c = LineThrough(p, 0.0, edge_tree_.points()[idx[0]], edge_tree_.points()[idx[k]]);
+    return true;
+  }
+  return false;
+}
+
+// Eq. (3)'s plane: the nearest reference planar point j, the nearest l on j's scan line and the
+// nearest m on a neighbouring one.
+bool LidarOdometry::PlaneAt(const Eigen::Vector3d& q, const Eigen::Vector3d& p,
+                            Correspondence* c) const {
+  int idx[kMaxCandidates];
+  double d2[kMaxCandidates];
+  const double max2 = config_.max_match_distance_m * config_.max_match_distance_m;
+  const int n = plane_tree_.NearestWithin(q, config_.candidates, max2, idx, d2);
+  if (n < 3) return false;
+  const int line_j = plane_lines_[idx[0]];
+  int l = -1, m = -1;
+  for (int k = 1; k < n && (l < 0 || m < 0); ++k) {
+    const int line = plane_lines_[idx[k]];
+    if (l < 0 && line == line_j) l = idx[k];
+    if (m < 0 && line != line_j && std::abs(line - line_j) <= config_.neighbour_lines) m = idx[k];
+  }
+  if (l < 0 || m < 0) return false;
+  const auto& pts = plane_tree_.points();
+  const Eigen::Vector3d& j = pts[idx[0]];
+  if ((j - pts[l]).cross(j - pts[m]).norm() < 1e-4) return false;  // collinear
+  *c = PlaneThrough(p, 0.0, j, pts[l], pts[m]);
+  return true;
 }
 
 std::vector<Correspondence> LidarOdometry::Match(const SweepFeatures& current, double t0_s,
                                                  double t_s, const Vector6d& x,
-                                                 OdometryReport* report) const {
+                                                 OdometryReport* report) {
+  const double rematch_m2 = config_.rematch_distance_m * config_.rematch_distance_m;
   std::vector<Correspondence> cs;
-  // Bounded searches: candidates beyond the match distance would be rejected anyway.
-  const int candidates = config_.candidates;
-  int idx[kMaxCandidates];
-  double d2[kMaxCandidates];
-  const double max2 = config_.max_match_distance_m * config_.max_match_distance_m;
-  const auto neighbouring = [&](int a, int b) {
-    return a != b && std::abs(a - b) <= config_.neighbour_lines;
+  const auto match = [&](const std::vector<FeaturePoint>& features, bool edge, Kept* kept) {
+    kept->t_s.resize(features.size(), -1.0);
+    kept->found.resize(features.size());
+    kept->queried.resize(features.size());
+    kept->correspondence.resize(features.size());
+    for (size_t i = 0; i < features.size(); ++i) {
+      const FeaturePoint& f = features[i];
+      const double s = Fraction(f.t_s, t0_s, t_s);
+      const Eigen::Vector3d q = ApplyMotion(x, s, f.p_body);
+      if (kept->t_s[i] != f.t_s || (q - kept->queried[i]).squaredNorm() >= rematch_m2) {
+        Correspondence* c = &kept->correspondence[i];
+        kept->found[i] = edge ? EdgeAt(q, f.p_body, c) : PlaneAt(q, f.p_body, c);
+        kept->t_s[i] = f.t_s;
+        kept->queried[i] = q;
+      }
+      if (!kept->found[i]) continue;
+      Correspondence c = kept->correspondence[i];
+      c.point = f.p_body;
+      c.s = s;
+      cs.push_back(c);
+      ++(edge ? report->edge_matches : report->plane_matches);
+    }
   };
-  for (const FeaturePoint& f : current.sharp) {
-    const double s = Fraction(f.t_s, t0_s, t_s);
-    const Eigen::Vector3d& p = f.p_body;
-    const int n = edge_tree_.NearestWithin(ApplyMotion(x, s, p), candidates, max2, idx, d2);
-    if (n < 2) continue;
-    const int line_j = edge_lines_[idx[0]];
-    for (int k = 1; k < n; ++k) {
-      if (!neighbouring(edge_lines_[idx[k]], line_j)) continue;
-      cs.push_back(LineThrough(p, s, edge_tree_.points()[idx[0]], edge_tree_.points()[idx[k]]));
-      ++report->edge_matches;
-      break;
-    }
-  }
-  for (const FeaturePoint& f : current.flat) {
-    const double s = Fraction(f.t_s, t0_s, t_s);
-    const Eigen::Vector3d& p = f.p_body;
-    const int n = plane_tree_.NearestWithin(ApplyMotion(x, s, p), candidates, max2, idx, d2);
-    if (n < 3) continue;
-    const int line_j = plane_lines_[idx[0]];
-    int l = -1, m = -1;
-    for (int k = 1; k < n && (l < 0 || m < 0); ++k) {
-      const int line = plane_lines_[idx[k]];
-      if (l < 0 && line == line_j) l = idx[k];
-      if (m < 0 && neighbouring(line, line_j)) m = idx[k];
-    }
-    if (l < 0 || m < 0) continue;
-    const auto& pts = plane_tree_.points();
-    const Eigen::Vector3d& j = pts[idx[0]];
-    if ((j - pts[l]).cross(j - pts[m]).norm() < 1e-4) continue;  // collinear
-    cs.push_back(PlaneThrough(p, s, j, pts[l], pts[m]));
-    ++report->plane_matches;
-  }
+  match(current.sharp, true, &kept_edges_);
+  match(current.flat, false, &kept_planes_);
   return cs;
 }
 
 Vector6d LidarOdometry::Estimate(const SweepFeatures& current, double t0_s, double t_s,
-                                 const Vector6d& x0, OdometryReport* report) const {
+                                 const Vector6d& x0, OdometryReport* report) {
   OdometryReport r;
   Vector6d x = x0;
   for (int round = 0; round < config_.rounds; ++round) {

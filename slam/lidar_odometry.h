@@ -39,6 +39,10 @@ struct OdometryConfig {
   int neighbour_lines = 3;
   // Farthest a correspondence may be [m].
   double max_match_distance_m = 1.0;
+  // A feature that has moved less than this since its correspondence was found keeps it, from
+  // round to round and from one estimate of the sweep to the next (LOAM's odometry re-finds its
+  // correspondences only every fifth iteration) [m].
+  double rematch_distance_m = 0.02;
   // A direction counts as constrained only when the correspondences give it, on average, 2% of
   // what one correspondence along it would (LmConfig::degenerate_eigenvalue); below that, as
   // along a corridor, a few door-frame matches would decide it and one wrong match slides the
@@ -64,17 +68,30 @@ class LidarOdometry {
   bool has_reference() const { return edge_tree_.size() + plane_tree_.size() > 0; }
 
   // The motion x over [t0_s, t_s] (body at t -> body at t0) from the current sweep's sharp and
-  // flat points (de-skewed by the IMU already, see Deskew), starting from x0.
+  // flat points (de-skewed by the IMU already, see Deskew), starting from x0. Each call of a sweep
+  // passes the features of the calls before it first, in the same order (the sweep so far), so
+  // their correspondences can be kept.
   Vector6d Estimate(const SweepFeatures& current, double t0_s, double t_s, const Vector6d& x0,
-                    OdometryReport* report) const;
+                    OdometryReport* report);
 
  private:
+  // Per feature of the sweep so far: its time (which names it), where it lay in the reference
+  // when its correspondence was last looked for, and the line or plane found (point and s unset).
+  struct Kept {
+    std::vector<double> t_s;
+    std::vector<bool> found;
+    std::vector<Eigen::Vector3d> queried;
+    std::vector<Correspondence> correspondence;
+  };
   std::vector<Correspondence> Match(const SweepFeatures& current, double t0_s, double t_s,
-                                    const Vector6d& x, OdometryReport* report) const;
+                                    const Vector6d& x, OdometryReport* report);
+  bool EdgeAt(const Eigen::Vector3d& q, const Eigen::Vector3d& p, Correspondence* c) const;
+  bool PlaneAt(const Eigen::Vector3d& q, const Eigen::Vector3d& p, Correspondence* c) const;
 
   OdometryConfig config_;
   KdTree edge_tree_, plane_tree_;
   std::vector<int> edge_lines_, plane_lines_;
+  Kept kept_edges_, kept_planes_;  // sharp and flat
 };
 
 // The sweep's points with the IMU's deviation from constant velocity taken out, D(t) p, ready
