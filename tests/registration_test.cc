@@ -6,6 +6,7 @@
 
 #include <random>
 
+#include "slam/lidar_odometry.h"
 #include "slam/registration.h"
 
 using namespace nodlab;
@@ -174,5 +175,48 @@ TEST_CASE("a corridor leaves its long axis unconstrained, and LM keeps the prior
   CHECK(report.degenerate_directions == 1);
   CHECK(x[3] == Approx(0.3).margin(1e-9));  // along the corridor: the prior, untouched
   CHECK(x[4] == Approx(truth[4]).margin(1e-3));
+  CHECK(x[2] == Approx(truth[2]).margin(1e-3));
+}
+
+TEST_CASE("the odometry treats a corridor's axis fixed by a handful of matches as degenerate",
+          "[slam]") {
+  // Walls, floor and ceiling of a corridor along x, and four door-frame matches (1% of all)
+  // that fix x, all four wrong by 0.4 m, as matches made from a poor guess are.
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Vector6d truth = Motion(0, 0, 0.01, 1.0, 0.05, 0.0);
+  std::vector<Correspondence> cs;
+  for (int i = 0; i < 400; ++i) {
+    const int face = i % 4;
+    Correspondence c;
+    c.axis = face < 2 ? Vector3d(0, face ? 1 : -1, 0) : Vector3d(0, 0, face == 3 ? 1 : -1);
+    Vector3d q(20 * u(rng), 0.9 * u(rng), 1.3 * u(rng));
+    if (face < 2) q.y() = c.axis.y() * 0.9;
+    if (face >= 2) q.z() = c.axis.z() * 1.3;
+    c.anchor = q;
+    c.point = slam::MotionToPose(truth).inverse() * q;
+    cs.push_back(c);
+  }
+  for (int k = 0; k < 4; ++k) {
+    Correspondence c;
+    const Vector3d q(6.0 + k, 0.9, 0.5 * k);
+    c.axis = Vector3d::UnitX();
+    c.anchor = q + Vector3d(0.4, 0, 0);
+    c.point = slam::MotionToPose(truth).inverse() * q;
+    cs.push_back(c);
+  }
+  const Vector6d guess = Motion(0, 0, 0, 0.95, 0, 0);  // the IMU-carried prediction
+  slam::LmReport loose, odometry;
+  slam::LmConfig old_threshold = slam::OdometryConfig{}.lm;
+  old_threshold.degenerate_eigenvalue = 2e-3;
+  const Vector6d x_loose = slam::SolveLm(cs, guess, old_threshold, &loose);
+  const Vector6d x = slam::SolveLm(cs, guess, slam::OdometryConfig{}.lm, &odometry);
+  // With the threshold at 0.2% of a correspondence the four wrong matches decide x.
+  CHECK(loose.degenerate_directions == 0);
+  CHECK(std::abs(x_loose[3] - truth[3]) > 0.2);
+  // The odometry's 2% keeps the guess along the axis and solves the rest from the walls.
+  CHECK(odometry.degenerate_directions == 1);
+  CHECK(x[3] == Approx(guess[3]).margin(1e-9));
+  CHECK(x[4] == Approx(truth[4]).margin(2e-3));
   CHECK(x[2] == Approx(truth[2]).margin(1e-3));
 }
