@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <functional>
 
 #include "slam/so3.h"
 
@@ -88,8 +87,7 @@ double Residual(const Correspondence& c, const Vector6d& x, Row6* jacobian) {
 
 Vector6d SolveLm(const std::vector<Correspondence>& cs, const Vector6d& x0, const LmConfig& config,
                  LmReport* report) {
-  const std::function<double(int, const Vector6d&, Row6*)> residual =
-      [&](int i, const Vector6d& x, Row6* J) { return Residual(cs[i], x, J); };
+  const auto residual = [&](int i, const Vector6d& x, Row6* J) { return Residual(cs[i], x, J); };
   return SolveRobustLm<6>(static_cast<int>(cs.size()), residual, x0, Matrix6d::Zero(),
                           Vector6d::Zero(), config, report);
 }
@@ -138,14 +136,13 @@ Vector12d SolveSweepLm(const std::vector<Correspondence>& cs, const Vector12d& x
   using Row12 = Eigen::Matrix<double, 1, 12>;
   Vector12d cached = Vector12d::Constant(std::nan(""));
   StartTerms terms = Start(Vector12d::Zero());
-  const std::function<double(int, const Vector12d&, Row12*)> residual =
-      [&](int i, const Vector12d& ex, Row12* J) {
-        if (ex.head<3>() != cached.head<3>()) {
-          cached = ex;
-          terms = Start(ex);
-        }
-        return SweepResidualWith(cs[i], ex, terms, J);
-      };
+  const auto residual = [&](int i, const Vector12d& ex, Row12* J) {
+    if (ex.head<3>() != cached.head<3>()) {
+      cached = ex;
+      terms = Start(ex);
+    }
+    return SweepResidualWith(cs[i], ex, terms, J);
+  };
   return SolveRobustLm<12>(static_cast<int>(cs.size()), residual, x0, prior_information, prior_mean,
                            config, report);
 }

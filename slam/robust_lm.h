@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -66,15 +65,16 @@ inline double Rho(double r, double c) {
 
 }  // namespace robust_lm
 
-// residual(i, x, J) gives residual i at x and, when J is not null, its derivative. The prior is
+// residual(i, x, J) gives residual i at x and, when J (an Eigen::Matrix<double, 1, N>*) is not
+// null, its derivative; a template parameter rather than a std::function, so that the call, made
+// for every residual of every iteration, is inlined. The prior is
 // 0.5 (x - prior_mean)^T prior_information (x - prior_mean), zero information for none.
-template <int N>
-Eigen::Matrix<double, N, 1> SolveRobustLm(
-    int count,
-    const std::function<double(int, const Eigen::Matrix<double, N, 1>&,
-                               Eigen::Matrix<double, 1, N>*)>& residual,
-    const Eigen::Matrix<double, N, 1>& x0, const Eigen::Matrix<double, N, N>& prior_information,
-    const Eigen::Matrix<double, N, 1>& prior_mean, const LmConfig& config, LmReport* report) {
+template <int N, typename ResidualFn>
+Eigen::Matrix<double, N, 1> SolveRobustLm(int count, const ResidualFn& residual,
+                                          const Eigen::Matrix<double, N, 1>& x0,
+                                          const Eigen::Matrix<double, N, N>& prior_information,
+                                          const Eigen::Matrix<double, N, 1>& prior_mean,
+                                          const LmConfig& config, LmReport* report) {
   using Vec = Eigen::Matrix<double, N, 1>;
   using Mat = Eigen::Matrix<double, N, N>;
   using Row = Eigen::Matrix<double, 1, N>;
