@@ -109,8 +109,10 @@ Eigen::Matrix<double, N, 1> SolveRobustLm(int count, const ResidualFn& residual,
       Jw.row(i) = sw * J.row(i);
       rw[i] = sw * res[i];
     }
+    // J^T W J is symmetric: one triangle of it (a rank update) is half the products.
     Mat H = prior_information;
-    H.noalias() += Jw.transpose() * Jw;
+    H.template selfadjointView<Eigen::Lower>().rankUpdate(Jw.transpose());
+    H = H.template selfadjointView<Eigen::Lower>();
     Vec g = prior_information * (x - prior_mean);
     g.noalias() += Jw.transpose() * rw;
     if (r.iterations == 0) {
