@@ -141,7 +141,7 @@ void Loam::RunOdometry(double t_s) {
     x = guess;
   } else if (report.lm.degenerate_directions > 0) {
     ++stats_.odometry_degenerate;
-    Log(t_s, Format("odometry: %.0f degenerate directions left to the prior",
+    Log(t_s, Format("odometry: %.0f degenerate directions kept at the guess",
                     report.lm.degenerate_directions));
   }
   partial_ = x;
