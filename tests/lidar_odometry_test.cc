@@ -1,0 +1,131 @@
+// LOAM's odometry end to end on synthetic sweeps with a known answer: a nodding sensor inside a
+// box room, its scan lines turned into features by eq. (1), the previous sweep as reference, and
+// the current sweep taken while the sensor moves by a known motion. The odometry finds its own
+// correspondences (eq. (2), (3)) and must recover the motion, whether it keeps correspondences
+// between rounds and estimates or finds them again each time.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "sensors/sensor_types.h"
+#include "slam/feature_extractor.h"
+#include "slam/lidar_odometry.h"
+
+using namespace nodlab;
+using Eigen::Vector3d;
+using sensors::Utm30lx;
+using slam::Vector6d;
+
+namespace {
+
+const Vector3d kHalf(4.0, 3.0, 1.5);  // an 8 m x 6 m x 3 m room
+constexpr int kLines = 40;            // one sweep's scan lines
+constexpr double kNodRad = 0.8;       // the nod's half range
+
+// Where a beam from `origin` (inside the room) along `d` meets the walls.
+Vector3d HitRoom(const Vector3d& origin, const Vector3d& d) {
+  double t = 1e9;
+  for (int a = 0; a < 3; ++a) {
+    if (std::abs(d[a]) < 1e-12) continue;
+    t = std::min(t, ((d[a] > 0 ? kHalf[a] : -kHalf[a]) - origin[a]) / d[a]);
+  }
+  return origin + t * d;
+}
+
+// Scan line k of a sweep during which the sensor moves by `motion` (start frame): beams in the
+// plane tilted by the nod angle about y, each point seen from the pose at its line's fraction of
+// the sweep and given in the body frame there, as the sensor reports it.
+slam::ScanLine Line(int k, const Vector6d& motion) {
+  const double s = static_cast<double>(k) / (kLines - 1);
+  const double nod = -kNodRad + 2.0 * kNodRad * s;
+  const Eigen::Matrix3d tilt = Eigen::AngleAxisd(nod, Vector3d::UnitY()).toRotationMatrix();
+  const slam::Pose3 T_start_body = slam::MotionToPose(motion, s);
+  slam::ScanLine line;
+  line.t_s = s;
+  for (int i = 0; i < Utm30lx::kSteps; ++i) {
+    const double a = Utm30lx::StepAngleRad(i);
+    const Vector3d d = T_start_body.linear() * (tilt * Vector3d(std::cos(a), std::sin(a), 0.0));
+    const Vector3d q = HitRoom(T_start_body.translation(), d);
+    slam::ScanPoint p;
+    p.step = i;
+    p.t_s = s;
+    p.range_m = static_cast<float>((q - T_start_body.translation()).norm());
+    p.p_body = T_start_body.inverse() * q;
+    line.points.push_back(p);
+  }
+  return line;
+}
+
+// The features of the first `lines` scan lines of a sweep.
+slam::SweepFeatures Features(const Vector6d& motion, int lines) {
+  slam::FeatureConfig config;
+  config.range_sigma_m = 0.0;  // exact ranges
+  slam::SweepFeatures sweep;
+  for (int k = 0; k < lines; ++k) {
+    const slam::ScanLine line = Line(k, motion);
+    const slam::Features f = slam::ExtractFeatures(line, config);
+    const auto add = [&](const std::vector<int>& indices, std::vector<slam::FeaturePoint>* out) {
+      for (int i : indices) out->push_back({line.points[i].p_body, line.points[i].t_s, k});
+    };
+    add(f.sharp, &sweep.sharp);
+    add(f.less_sharp, &sweep.less_sharp);
+    add(f.flat, &sweep.flat);
+    add(f.less_flat, &sweep.less_flat);
+  }
+  return sweep;
+}
+
+// The previous sweep, taken standing still at the current sweep's start.
+slam::ProjectedSweep Reference() {
+  return slam::ProjectToEnd(Features(Vector6d::Zero(), kLines), 0.0, 1.0, Vector6d::Zero());
+}
+
+Vector6d TrueMotion() {
+  Vector6d x;
+  x << 0.01, -0.02, 0.25, 0.45, -0.15, 0.05;  // 0.45 m and 14 degrees over the sweep
+  return x;
+}
+
+}  // namespace
+
+TEST_CASE("the odometry recovers a known motion from a nodding sweep in a box room", "[slam]") {
+  const Vector6d truth = TrueMotion();
+  const slam::SweepFeatures current = Features(truth, kLines);
+  for (double rematch_m : {0.0, 0.02}) {
+    slam::OdometryConfig config;
+    config.rematch_distance_m = rematch_m;
+    slam::LidarOdometry odometry(config);
+    odometry.SetReference(Reference());
+    slam::OdometryReport report;
+    const Vector6d x = odometry.Estimate(current, 0.0, 1.0, Vector6d::Zero(), &report);
+    INFO("rematch " << rematch_m << " m: " << report.edge_matches << " edge and "
+                    << report.plane_matches << " plane matches, x " << x.transpose());
+    CHECK(report.plane_matches > 100);
+    CHECK((x.head<3>() - truth.head<3>()).norm() < 2e-3);
+    CHECK((x.tail<3>() - truth.tail<3>()).norm() < 1e-2);
+  }
+}
+
+TEST_CASE("kept correspondences carry over from one estimate of a sweep to the next", "[slam]") {
+  // Half the sweep first, then all of it, as the odometry runs during a sweep; the second
+  // estimate keeps the first's correspondences where the features have not moved. It must
+  // agree with an odometry that sees the whole sweep afresh.
+  const Vector6d truth = TrueMotion();
+  slam::LidarOdometry growing{slam::OdometryConfig{}};
+  growing.SetReference(Reference());
+  const Vector6d half =
+      growing.Estimate(Features(truth, kLines / 2), 0.0, (kLines / 2 - 1.0) / (kLines - 1),
+                       Vector6d::Zero(), nullptr);
+  CHECK(half.tail<3>().norm() > 0.1);  // moved, so the guess for the whole sweep is not trivial
+  const Vector6d guess = half * (kLines - 1.0) / (kLines / 2 - 1.0);
+  const Vector6d whole = growing.Estimate(Features(truth, kLines), 0.0, 1.0, guess, nullptr);
+  slam::LidarOdometry fresh{slam::OdometryConfig{}};
+  fresh.SetReference(Reference());
+  const Vector6d afresh = fresh.Estimate(Features(truth, kLines), 0.0, 1.0, guess, nullptr);
+  CHECK((whole - afresh).norm() < 2e-3);
+  CHECK((whole.tail<3>() - truth.tail<3>()).norm() < 1e-2);
+  // A new reference forgets what was kept: the same estimate again gives the same answer.
+  fresh.SetReference(Reference());
+  CHECK((fresh.Estimate(Features(truth, kLines), 0.0, 1.0, guess, nullptr) - afresh).norm() ==
+        Approx(0.0).margin(1e-12));
+}
