@@ -29,15 +29,20 @@ void LidarOdometry::SetReference(const ProjectedSweep& reference) {
   kept_planes_ = Kept{};
 }
 
+// The reference points nearest q, nearest first, into idx. Bounded: candidates beyond the match
+// distance would be rejected anyway.
+int LidarOdometry::Candidates(const KdTree& tree, const Eigen::Vector3d& q, int* idx) const {
+  double d2[kMaxCandidates];
+  const double max2 = config_.max_match_distance_m * config_.max_match_distance_m;
+  return tree.NearestWithin(q, config_.candidates, max2, idx, d2);
+}
+
 // Eq. (2)'s line for the edge point p, queried at q: its nearest reference edge j and the nearest
 // edge l on a neighbouring scan line.
 bool LidarOdometry::EdgeAt(const Eigen::Vector3d& q, const Eigen::Vector3d& p,
                            Correspondence* c) const {
-  // Bounded searches: candidates beyond the match distance would be rejected anyway.
   int idx[kMaxCandidates];
-  double d2[kMaxCandidates];
-  const double max2 = config_.max_match_distance_m * config_.max_match_distance_m;
-  const int n = edge_tree_.NearestWithin(q, config_.candidates, max2, idx, d2);
+  const int n = Candidates(edge_tree_, q, idx);
   if (n < 2) return false;
   const int line_j = edge_lines_[idx[0]];
   for (int k = 1; k < n; ++k) {
@@ -54,9 +59,7 @@ bool LidarOdometry::EdgeAt(const Eigen::Vector3d& q, const Eigen::Vector3d& p,
 bool LidarOdometry::PlaneAt(const Eigen::Vector3d& q, const Eigen::Vector3d& p,
                             Correspondence* c) const {
   int idx[kMaxCandidates];
-  double d2[kMaxCandidates];
-  const double max2 = config_.max_match_distance_m * config_.max_match_distance_m;
-  const int n = plane_tree_.NearestWithin(q, config_.candidates, max2, idx, d2);
+  const int n = Candidates(plane_tree_, q, idx);
   if (n < 3) return false;
   const int line_j = plane_lines_[idx[0]];
   int l = -1, m = -1;

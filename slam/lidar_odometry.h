@@ -30,6 +30,19 @@ struct ProjectedSweep {
   std::vector<int> edge_lines, plane_lines;
 };
 
+// The odometry's solver: few iterations (each round matches again), and a direction counts as
+// constrained only when the correspondences give it, on average, 2% of what one correspondence
+// along it would (LmConfig::degenerate_eigenvalue). Below that, as along a corridor, a few
+// door-frame matches would decide it, and one wrong match slides the estimate; so it keeps the
+// guess, which the IMU carries. (At 0.2%, seed 2 of the indoor loop at 2 m/s slid 9 m along
+// corridor_north.)
+inline LmConfig OdometryLm() {
+  LmConfig lm;
+  lm.max_iterations = 6;
+  lm.degenerate_eigenvalue = 0.02;
+  return lm;
+}
+
 struct OdometryConfig {
   // Match-and-solve rounds per estimate (correspondences are found again in each).
   int rounds = 3;
@@ -43,12 +56,7 @@ struct OdometryConfig {
   // round to round and from one estimate of the sweep to the next (LOAM's odometry re-finds its
   // correspondences only every fifth iteration) [m].
   double rematch_distance_m = 0.02;
-  // A direction counts as constrained only when the correspondences give it, on average, 2% of
-  // what one correspondence along it would (LmConfig::degenerate_eigenvalue); below that, as
-  // along a corridor, a few door-frame matches would decide it and one wrong match slides the
-  // estimate, so it keeps the guess, which the IMU carries. (2e-3 let seed 2 of the indoor loop at
-  // 2 m/s slide 9 m along corridor_north.)
-  LmConfig lm{6, 1e-4, 1.0, 0.05, 0.02};
+  LmConfig lm = OdometryLm();
 };
 
 struct OdometryReport {
@@ -85,6 +93,7 @@ class LidarOdometry {
   };
   std::vector<Correspondence> Match(const SweepFeatures& current, double t0_s, double t_s,
                                     const Vector6d& x, OdometryReport* report);
+  int Candidates(const KdTree& tree, const Eigen::Vector3d& q, int* idx) const;
   bool EdgeAt(const Eigen::Vector3d& q, const Eigen::Vector3d& p, Correspondence* c) const;
   bool PlaneAt(const Eigen::Vector3d& q, const Eigen::Vector3d& p, Correspondence* c) const;
 
