@@ -51,7 +51,8 @@ void ImuCompensator::Add(const sensors::ImuSample& sample) {
 }
 
 bool ImuCompensator::Covers(double t_s) const {
-  return samples_.size() >= 2 && t_s >= samples_.front().t_s && t_s <= samples_.back().t_s;
+  return samples_.size() >= 2 && t_s >= samples_.front().t_s - config_.hold_before_first_s &&
+         t_s <= samples_.back().t_s;
 }
 
 ImuCompensator::Sample ImuCompensator::At(double t_s) const {

@@ -28,6 +28,11 @@ struct ImuCompensatorConfig {
   double time_offset_s = 0.0;
   // Gravity in the world frame, removed when the filter leaves it in (none, notch) [m/s^2].
   double gravity_mps2 = 9.81;
+  // Before its first sample the IMU is held at that sample for this long, so the first sweep,
+  // which starts with the data while the first 150 Hz interval is still being measured, is
+  // compensated too. (Without it the first sweep had no IMU, so no motion: the vehicle, climbing
+  // 0.16 m meanwhile, was put 0.8 m off 1 s after take-off.) [s]
+  double hold_before_first_s = 0.02;
 };
 
 // The IMU's view of one sweep.
@@ -64,6 +69,7 @@ class ImuCompensator {
 
   // Samples in time order (LiDAR clock after the offset). Filtering is causal, as on the UAV.
   void Add(const sensors::ImuSample& sample);
+  // Whether t_s lies within the samples (or hold_before_first_s before the first).
   bool Covers(double t_s) const;
   // The IMU's view of [t0, t1]; both must be covered.
   ImuSweep Sweep(double t0_s, double t1_s) const;

@@ -105,3 +105,20 @@ TEST_CASE("the sweep residual's 12 Jacobian columns match finite differences", "
     }
   }
 }
+
+TEST_CASE("a sweep that starts just before the IMU's first sample still gets its motion",
+          "[slam]") {
+  // Samples from t = 0; the first sweep starts with the data, a little before. Accelerating
+  // at 2 m/s^2 from rest, the vehicle moves 0.25 m in 0.5 s: the IMU must say so, holding its
+  // first sample over the short lead, rather than give the sweep no IMU at all.
+  const slam::ImuCompensator c = Feed(Unfiltered(), 0.0, 2.0, 1.0);
+  const double lead_s = 1.0 / 150.0;
+  REQUIRE(c.Covers(-lead_s));
+  CHECK_FALSE(c.Covers(-slam::ImuCompensatorConfig{}.hold_before_first_s - 1e-3));
+  const slam::ImuSweep sweep = c.Sweep(-lead_s, 0.5);
+  REQUIRE(sweep.active());
+  // Held over the lead at its first value, the acceleration adds 2 * lead * 0.5 + lead^2 of
+  // displacement to the 0.25 m of the half second after it.
+  const double expected_m = 0.25 + 2.0 * lead_s * 0.5 + lead_s * lead_s;
+  CHECK(sweep.displacement_m.x() == Approx(expected_m).epsilon(1e-6));
+}
