@@ -19,6 +19,6 @@ mission:
     - [8.0, -5.0, 1.5]     # out through door_room_s3_east
     - [-10.0, -5.0, 1.5]   # back west along corridor_south, then north to the take-off point
 gate:
-  max_drift_pct: 1.0         # the paper's target; seeds 1-4 gave 0.26-0.81%
-  max_ate_m: 0.45            # seeds 1-4: 0.19-0.30 m
-  max_map_error_p95_m: 0.35  # seeds 1-4: 0.16-0.27 m
+  max_drift_pct: 0.5         # half the paper's target; seeds 1-4 gave 0.02-0.04%
+  max_ate_m: 0.3             # seeds 1-4: 0.16-0.18 m
+  max_map_error_p95_m: 0.3   # seeds 1-4: 0.11-0.22 m
