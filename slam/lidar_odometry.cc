@@ -25,8 +25,8 @@ void LidarOdometry::SetReference(const ProjectedSweep& reference) {
   plane_tree_ = KdTree(reference.planes);
   edge_lines_ = reference.edge_lines;
   plane_lines_ = reference.plane_lines;
-  kept_edges_ = Kept{};
-  kept_planes_ = Kept{};
+  kept_edges_.Clear();
+  kept_planes_.Clear();
 }
 
 // The reference points nearest q, nearest first, into idx. Bounded: candidates beyond the match
@@ -79,25 +79,19 @@ bool LidarOdometry::PlaneAt(const Eigen::Vector3d& q, const Eigen::Vector3d& p,
 std::vector<Correspondence> LidarOdometry::Match(const SweepFeatures& current, double t0_s,
                                                  double t_s, const Vector6d& x,
                                                  OdometryReport* report) {
-  const double rematch_m2 = config_.rematch_distance_m * config_.rematch_distance_m;
   std::vector<Correspondence> cs;
-  const auto match = [&](const std::vector<FeaturePoint>& features, bool edge, Kept* kept) {
-    kept->t_s.resize(features.size(), -1.0);
-    kept->found.resize(features.size());
-    kept->queried.resize(features.size());
-    kept->correspondence.resize(features.size());
+  const auto match = [&](const std::vector<FeaturePoint>& features, bool edge,
+                         KeptCorrespondences* kept) {
     for (size_t i = 0; i < features.size(); ++i) {
       const FeaturePoint& f = features[i];
       const double s = Fraction(f.t_s, t0_s, t_s);
       const Eigen::Vector3d q = ApplyMotion(x, s, f.p_body);
-      if (kept->t_s[i] != f.t_s || (q - kept->queried[i]).squaredNorm() >= rematch_m2) {
-        Correspondence* c = &kept->correspondence[i];
-        kept->found[i] = edge ? EdgeAt(q, f.p_body, c) : PlaneAt(q, f.p_body, c);
-        kept->t_s[i] = f.t_s;
-        kept->queried[i] = q;
-      }
-      if (!kept->found[i]) continue;
-      Correspondence c = kept->correspondence[i];
+      const Correspondence* found =
+          kept->Get(i, f.t_s, q, config_.rematch_distance_m, [&](Correspondence* c) {
+            return edge ? EdgeAt(q, f.p_body, c) : PlaneAt(q, f.p_body, c);
+          });
+      if (found == nullptr) continue;
+      Correspondence c = *found;
       c.point = f.p_body;
       c.s = s;
       cs.push_back(c);

@@ -9,6 +9,7 @@
 
 #include "slam/imu_compensator.h"
 #include "slam/kd_tree.h"
+#include "slam/kept_correspondences.h"
 #include "slam/registration.h"
 
 namespace nodlab::slam {
@@ -83,14 +84,6 @@ class LidarOdometry {
                     OdometryReport* report);
 
  private:
-  // Per feature of the sweep so far: its time (which names it), where it lay in the reference
-  // when its correspondence was last looked for, and the line or plane found (point and s unset).
-  struct Kept {
-    std::vector<double> t_s;
-    std::vector<bool> found;
-    std::vector<Eigen::Vector3d> queried;
-    std::vector<Correspondence> correspondence;
-  };
   std::vector<Correspondence> Match(const SweepFeatures& current, double t0_s, double t_s,
                                     const Vector6d& x, OdometryReport* report);
   int Candidates(const KdTree& tree, const Eigen::Vector3d& q, int* idx) const;
@@ -100,7 +93,7 @@ class LidarOdometry {
   OdometryConfig config_;
   KdTree edge_tree_, plane_tree_;
   std::vector<int> edge_lines_, plane_lines_;
-  Kept kept_edges_, kept_planes_;  // sharp and flat
+  KeptCorrespondences kept_edges_, kept_planes_;  // sharp and flat
 };
 
 // The sweep's points with the IMU's deviation from constant velocity taken out, D(t) p, ready

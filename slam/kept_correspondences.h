@@ -1,0 +1,46 @@
+// Correspondences kept between matchings, as LOAM's odometry keeps its correspondences for several
+// iterations: a feature that has moved less than a small distance since its line or plane was
+// looked for keeps it (the same patch of surface), and only the others are looked up again.
+// Features are named by their index and checked by their time, so a set that grows by appending
+// (the sweep so far) keeps what it had.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "slam/registration.h"
+
+namespace nodlab::slam {
+
+class KeptCorrespondences {
+ public:
+  // The correspondence of feature i (seen at t_s), now at q: kept if this feature was looked up
+  // within rematch_m of q, else found anew by find(&c) (true when found). Null when none.
+  template <typename Find>
+  const Correspondence* Get(size_t i, double t_s, const Eigen::Vector3d& q, double rematch_m,
+                            const Find& find) {
+    if (i >= t_s_.size()) {
+      t_s_.resize(i + 1, kNever);
+      found_.resize(i + 1, false);
+      queried_.resize(i + 1);
+      correspondence_.resize(i + 1);
+    }
+    if (t_s_[i] != t_s || (q - queried_[i]).squaredNorm() >= rematch_m * rematch_m) {
+      found_[i] = find(&correspondence_[i]);
+      t_s_[i] = t_s;
+      queried_[i] = q;
+    }
+    return found_[i] ? &correspondence_[i] : nullptr;
+  }
+  void Clear() { *this = KeptCorrespondences(); }
+
+ private:
+  static constexpr double kNever = -1e300;  // no feature's time
+  std::vector<double> t_s_;
+  std::vector<bool> found_;
+  std::vector<Eigen::Vector3d> queried_;
+  std::vector<Correspondence> correspondence_;
+};
+
+}  // namespace nodlab::slam
