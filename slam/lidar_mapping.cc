@@ -99,32 +99,22 @@ bool LidarMapping::PlaneAt(const LocalMap& map, const Eigen::Vector3d& p, Corres
 // sweep's start, where the motion is solved.
 std::vector<Correspondence> LidarMapping::Match(const SweepFeatures& sweep, double t0_s,
                                                 double t1_s, const Pose3& T_world_start,
-                                                const Vector12d& ex, const Local& map, Memo* memo,
+                                                const Vector12d& ex, const Local& map,
+                                                KeptCorrespondences* kept,
                                                 MappingReport* report) const {
   const Pose3 T_start_world = T_world_start.inverse();
   const Pose3 T_world_corrected = T_world_start * MotionToPose(ex.head<6>());
   const Vector6d x = ex.tail<6>();
-  const size_t features = sweep.less_sharp.size() + sweep.less_flat.size();
-  if (memo->state.size() != features) {
-    memo->state.assign(features, Memo::State::kUnknown);
-    memo->queried_world.resize(features);
-    memo->found_world.resize(features);
-  }
-  const double rematch_m2 = config_.rematch_distance_m * config_.rematch_distance_m;
   std::vector<Correspondence> cs;
   const auto add = [&](const FeaturePoint& f, bool edge, size_t i) {
     const double s = t1_s > t0_s ? (f.t_s - t0_s) / (t1_s - t0_s) : 1.0;
     const Eigen::Vector3d world = T_world_corrected * ApplyMotion(x, s, f.p_body);
-    Memo::State& state = memo->state[i];
-    if (state == Memo::State::kUnknown ||
-        (world - memo->queried_world[i]).squaredNorm() >= rematch_m2) {
-      const bool found = edge ? LineAt(map.edges, world, &memo->found_world[i])
-                              : PlaneAt(map.planes, world, &memo->found_world[i]);
-      state = found ? Memo::State::kFound : Memo::State::kNone;
-      memo->queried_world[i] = world;
-    }
-    if (state == Memo::State::kNone) return;
-    Correspondence c = memo->found_world[i];
+    const Correspondence* found =
+        kept->Get(i, f.t_s, world, config_.rematch_distance_m, [&](Correspondence* c) {
+          return edge ? LineAt(map.edges, world, c) : PlaneAt(map.planes, world, c);
+        });
+    if (found == nullptr) return;
+    Correspondence c = *found;
     c.point = f.p_body;
     c.s = s;
     c.anchor = T_start_world * c.anchor;
@@ -164,15 +154,15 @@ Vector12d LidarMapping::Register(const SweepFeatures& sweep_in, double t0_s, dou
   thin.less_flat = Thin(sweep_in.less_flat, config_.sweep_plane_voxel_m);
   const SweepFeatures& sweep = thin;
   const Local map{edge_local_, plane_local_};
-  Memo memo;
+  KeptCorrespondences kept;
   // One round from each start, then the better one goes on.
   MappingReport best_report;
   Vector12d best =
-      RegisterFrom(sweep, t0_s, t1_s, T_world_start, x0, prior, map, 1, &memo, &best_report);
+      RegisterFrom(sweep, t0_s, t1_s, T_world_start, x0, prior, map, 1, &kept, &best_report);
   if (!WithinPrior(x0, prior)) {
     MappingReport other_report;
     const Vector12d other = RegisterFrom(sweep, t0_s, t1_s, T_world_start, prior.mean, prior, map,
-                                         1, &memo, &other_report);
+                                         1, &kept, &other_report);
     if (other_report.close_matches > best_report.close_matches) {
       best = other;
       best_report = other_report;
@@ -182,7 +172,7 @@ Vector12d LidarMapping::Register(const SweepFeatures& sweep_in, double t0_s, dou
     const Vector12d from = best;
     MappingReport more;
     const Vector12d refined = RegisterFrom(sweep, t0_s, t1_s, T_world_start, Vector6d::Zero(),
-                                           prior, map, config_.rounds - 1, &memo, &more, &from);
+                                           prior, map, config_.rounds - 1, &kept, &more, &from);
     if (more.registered) {
       best = refined;
       best_report = more;
@@ -195,7 +185,7 @@ Vector12d LidarMapping::Register(const SweepFeatures& sweep_in, double t0_s, dou
 Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, double t0_s, double t1_s,
                                      const Pose3& T_world_start, const Vector6d& x0,
                                      const MotionPrior& prior, const Local& map, int rounds,
-                                     Memo* memo, MappingReport* report,
+                                     KeptCorrespondences* kept, MappingReport* report,
                                      const Vector12d* start) const {
   MappingReport r;
   Vector12d ex = Vector12d::Zero();
@@ -205,7 +195,7 @@ Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, double t0_s, do
   std::vector<Correspondence> last;
   for (int round = 0; round < rounds && map.edges.size() + map.planes.size() > 0; ++round) {
     MappingReport m;
-    std::vector<Correspondence> cs = Match(sweep, t0_s, t1_s, T_world_start, ex, map, memo, &m);
+    std::vector<Correspondence> cs = Match(sweep, t0_s, t1_s, T_world_start, ex, map, kept, &m);
     if (static_cast<int>(cs.size()) < config_.min_correspondences) {
       if (round == 0) r = m;  // else keep the last round that solved
       break;

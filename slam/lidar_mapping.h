@@ -14,6 +14,7 @@
 #include <optional>
 #include <vector>
 
+#include "slam/kept_correspondences.h"
 #include "slam/lidar_odometry.h"
 #include "slam/local_map.h"
 #include "slam/registration.h"
@@ -97,21 +98,14 @@ class LidarMapping {
     const LocalMap& edges;
     const LocalMap& planes;
   };
-  // Per feature (edges, then planes) of one registration: where it lay when its neighbours were
-  // last looked up, and what they gave (anchor and axis in the world).
-  struct Memo {
-    enum class State : signed char { kUnknown, kNone, kFound };
-    std::vector<State> state;
-    std::vector<Eigen::Vector3d> queried_world;
-    std::vector<Correspondence> found_world;
-  };
   std::vector<Correspondence> Match(const SweepFeatures& sweep, double t0_s, double t1_s,
                                     const Pose3& T_world_start, const Vector12d& ex,
-                                    const Local& map, Memo* memo, MappingReport* report) const;
+                                    const Local& map, KeptCorrespondences* kept,
+                                    MappingReport* report) const;
   Vector12d RegisterFrom(const SweepFeatures& sweep, double t0_s, double t1_s,
                          const Pose3& T_world_start, const Vector6d& x0, const MotionPrior& prior,
-                         const Local& map, int rounds, Memo* memo, MappingReport* report,
-                         const Vector12d* start = nullptr) const;
+                         const Local& map, int rounds, KeptCorrespondences* kept,
+                         MappingReport* report, const Vector12d* start = nullptr) const;
   Vector12d PriorMean(const MotionPrior& prior) const;
   Matrix12d PriorInformation(size_t correspondences, const MotionPrior& prior) const;
   struct Nearby {
