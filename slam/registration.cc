@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 #include "slam/so3.h"
 
 namespace nodlab::slam {
