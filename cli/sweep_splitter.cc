@@ -1,5 +1,7 @@
 #include "cli/sweep_splitter.h"
 
+#include "slam/imu_compensator.h"
+
 namespace nodlab::cli {
 
 SweepSplitter::SweepSplitter(const slam::SlamConfig& config, const sensors::LidarMount& mount)
@@ -25,7 +27,8 @@ void SweepSplitter::AddScan(const sensors::LidarScan& scan) {
 
 void SweepSplitter::Process() {
   const auto covered = [this](double t_s) {
-    return !config_.use_imu || (imu_count_ >= 2 && t_s >= imu_first_s_ && t_s <= imu_last_s_);
+    return !config_.use_imu || slam::ImuSpanCovers(imu_first_s_, imu_last_s_, imu_count_,
+                                                   config_.imu.hold_before_first_s, t_s);
   };
   while (std::optional<slam::SweepItem> item = assembler_.Next(covered)) Take(*item);
 }

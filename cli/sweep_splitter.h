@@ -59,10 +59,10 @@ class SweepSplitter {
 
   slam::SlamConfig config_;
   slam::SweepAssembler assembler_;
-  // What slam::ImuCompensator::Covers needs: the first and last sample time, and how many.
+  // What slam::ImuSpanCovers needs: the first and last sample time, and how many.
   double imu_first_s_ = 0.0;
   double imu_last_s_ = 0.0;
-  int imu_count_ = 0;
+  size_t imu_count_ = 0;
   std::optional<RawSweep> open_;
   int next_index_ = 0;
   std::vector<RawSweep> done_;

@@ -50,9 +50,14 @@ void ImuCompensator::Add(const sensors::ImuSample& sample) {
       {t, sample.q_world_body, filter_.Filter(sample.accel_mps2), sample.accel_mps2});
 }
 
+bool ImuSpanCovers(double first_s, double last_s, size_t count, double hold_before_first_s,
+                   double t_s) {
+  return count >= 2 && t_s >= first_s - hold_before_first_s && t_s <= last_s;
+}
+
 bool ImuCompensator::Covers(double t_s) const {
-  return samples_.size() >= 2 && t_s >= samples_.front().t_s - config_.hold_before_first_s &&
-         t_s <= samples_.back().t_s;
+  return !samples_.empty() && ImuSpanCovers(samples_.front().t_s, samples_.back().t_s,
+                                            samples_.size(), config_.hold_before_first_s, t_s);
 }
 
 ImuCompensator::Sample ImuCompensator::At(double t_s) const {

@@ -10,6 +10,7 @@
 // at t as T(s x) D(t) p. The unknown velocity at t0 cancels out of D, so none is needed.
 #pragma once
 
+#include <cstddef>
 #include <deque>
 #include <optional>
 #include <vector>
@@ -62,6 +63,13 @@ class ImuSweep {
   Pose3 end_ = Pose3::Identity();
   Eigen::Matrix<double, 6, 1> end_motion_ = Eigen::Matrix<double, 6, 1>::Zero();  // of end_
 };
+
+// Whether an IMU stream whose samples span [first_s, last_s] (count of them) covers t_s: within
+// them, or at most hold_before_first_s before the first. The one rule that holds sweeps back
+// for the IMU, used by the compensator and by the export, which splits the same stream into the
+// same sweeps without keeping its samples.
+bool ImuSpanCovers(double first_s, double last_s, size_t count, double hold_before_first_s,
+                   double t_s);
 
 class ImuCompensator {
  public:

@@ -124,8 +124,17 @@ TEST_CASE("kept correspondences carry over from one estimate of a sweep to the n
   const Vector6d afresh = fresh.Estimate(Features(truth, kLines), 0.0, 1.0, guess, nullptr);
   CHECK((whole - afresh).norm() < 2e-3);
   CHECK((whole.tail<3>() - truth.tail<3>()).norm() < 1e-2);
-  // A new reference forgets what was kept: the same estimate again gives the same answer.
-  fresh.SetReference(Reference());
-  CHECK((fresh.Estimate(Features(truth, kLines), 0.0, 1.0, guess, nullptr) - afresh).norm() ==
-        Approx(0.0).margin(1e-12));
+  // A new reference forgets what was kept. The room seen 0.2 m further along x: the odometry
+  // that kept correspondences with the old reference must answer as one that never saw it (kept
+  // lines and planes of the old reference would pull it back to the old answer).
+  slam::ProjectedSweep shifted = Reference();
+  for (Vector3d& p : shifted.edges) p.x() += 0.2;
+  for (Vector3d& p : shifted.planes) p.x() += 0.2;
+  fresh.SetReference(shifted);
+  const Vector6d again = fresh.Estimate(Features(truth, kLines), 0.0, 1.0, guess, nullptr);
+  slam::LidarOdometry never{slam::OdometryConfig{}};
+  never.SetReference(shifted);
+  const Vector6d first = never.Estimate(Features(truth, kLines), 0.0, 1.0, guess, nullptr);
+  CHECK((again - afresh).norm() > 0.05);
+  CHECK((again - first).norm() == Approx(0.0).margin(1e-12));
 }
