@@ -2,6 +2,7 @@
 // Jacobian (d(Exp(w) p)/dw = -Exp(w) [p]x Jr(w)).
 #pragma once
 
+#include <array>
 #include <cmath>
 
 #include <Eigen/Core>
@@ -11,7 +12,9 @@ namespace nodlab::slam {
 
 inline Eigen::Matrix3d Hat(const Eigen::Vector3d& v) {
   Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  m(0, 0) = 0.0, m(0, 1) = -v.z(), m(0, 2) = v.y();
+  m(1, 0) = v.z(), m(1, 1) = 0.0, m(1, 2) = -v.x();
+  m(2, 0) = -v.y(), m(2, 1) = v.x(), m(2, 2) = 0.0;
   return m;
 }
 
@@ -20,36 +23,75 @@ inline Eigen::RowVector3d RowTimesHat(const Eigen::RowVector3d& v, const Eigen::
   return v.transpose().cross(p).transpose();
 }
 
-inline Eigen::Matrix3d Exp(const Eigen::Vector3d& w) {
-  const double angle = w.norm();
-  if (angle < 1e-12) return Eigen::Matrix3d::Identity() + Hat(w);
-  return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
-}
+// The coefficients of Rodrigues' formula and of the right Jacobian, as functions of a2 = |w|^2:
+// Exp(w) = I + sin_a/a [w]x + (1 - cos a)/a^2 [w]x^2 and
+// Jr(w) = I - (1 - cos a)/a^2 [w]x + (a - sin a)/a^3 [w]x^2.
+struct RodriguesCoefficients {
+  double sin_over_a;        // sin(a) / a
+  double one_minus_cos_a2;  // (1 - cos a) / a^2
+  double a_minus_sin_a3;    // (a - sin a) / a^3
+};
 
-inline Eigen::Matrix3d RightJacobian(const Eigen::Vector3d& w) {
-  const double a = w.norm();
-  const Eigen::Matrix3d W = Hat(w);
-  if (a < 1e-6) return Eigen::Matrix3d::Identity() - 0.5 * W;
-  return Eigen::Matrix3d::Identity() - (1.0 - std::cos(a)) / (a * a) * W +
-         (a - std::sin(a)) / (a * a * a) * W * W;
+namespace so3_detail {
+// The series' coefficients 1 / (2k + first)! with alternating signs, k = 0..8, made at compile
+// time.
+constexpr std::array<double, 9> SeriesCoefficients(int first) {
+  std::array<double, 9> c{};
+  double inverse_factorial = 1.0;
+  for (int n = 2; n <= first; ++n) inverse_factorial /= n;
+  for (int k = 0; k < 9; ++k) {
+    const int n = 2 * k + first;
+    if (k > 0) inverse_factorial /= (n - 1) * n;
+    c[k] = (k % 2 == 0 ? 1.0 : -1.0) * inverse_factorial;
+  }
+  return c;
 }
+inline double Horner(const std::array<double, 9>& c, double x) {
+  double sum = c[8];
+  for (int k = 7; k >= 0; --k) sum = sum * x + c[k];
+  return sum;
+}
+}  // namespace so3_detail
 
-// Exp(w) and Jr(w) together, sharing one sine and cosine (the residuals need both per point).
-inline void ExpAndRightJacobian(const Eigen::Vector3d& w, Eigen::Matrix3d* R, Eigen::Matrix3d* Jr) {
-  const double a2 = w.squaredNorm();
-  const Eigen::Matrix3d W = Hat(w);
-  // [w]x^2 = w w^T - |w|^2 I, without the matrix product.
-  const Eigen::Matrix3d W2 = w * w.transpose() - a2 * Eigen::Matrix3d::Identity();
-  if (a2 < 1e-12) {
-    *R = Eigen::Matrix3d::Identity() + W + 0.5 * W2;
-    *Jr = Eigen::Matrix3d::Identity() - 0.5 * W + W2 / 6.0;
-    return;
+// Below 1 rad by the Taylor series, whose first omitted term is under 1e-17 there: no square
+// root, sine, cosine or division, which were most of a residual's cost; above, by the closed
+// forms. The rotations of a sweep's motion and its points' shares of it stay far below 1 rad.
+inline RodriguesCoefficients Coefficients(double a2) {
+  if (a2 < 1.0) {
+    static constexpr std::array<double, 9> kSin = so3_detail::SeriesCoefficients(1);
+    static constexpr std::array<double, 9> kCos = so3_detail::SeriesCoefficients(2);
+    static constexpr std::array<double, 9> kSinJ = so3_detail::SeriesCoefficients(3);
+    return {so3_detail::Horner(kSin, a2), so3_detail::Horner(kCos, a2),
+            so3_detail::Horner(kSinJ, a2)};
   }
   const double a = std::sqrt(a2);
   const double s = std::sin(a), c = std::cos(a);
-  const double k1 = (1.0 - c) / a2;
-  *R = Eigen::Matrix3d::Identity() + (s / a) * W + k1 * W2;
-  *Jr = Eigen::Matrix3d::Identity() - k1 * W + ((a - s) / (a2 * a)) * W2;
+  return {s / a, (1.0 - c) / a2, (a - s) / (a2 * a)};
+}
+
+// [w]x^2 = w w^T - |w|^2 I, without the matrix product.
+inline Eigen::Matrix3d HatSquared(const Eigen::Vector3d& w) {
+  return w * w.transpose() - w.squaredNorm() * Eigen::Matrix3d::Identity();
+}
+
+inline Eigen::Matrix3d Exp(const Eigen::Vector3d& w) {
+  const RodriguesCoefficients k = Coefficients(w.squaredNorm());
+  return Eigen::Matrix3d::Identity() + k.sin_over_a * Hat(w) + k.one_minus_cos_a2 * HatSquared(w);
+}
+
+inline Eigen::Matrix3d RightJacobian(const Eigen::Vector3d& w) {
+  const RodriguesCoefficients k = Coefficients(w.squaredNorm());
+  return Eigen::Matrix3d::Identity() - k.one_minus_cos_a2 * Hat(w) +
+         k.a_minus_sin_a3 * HatSquared(w);
+}
+
+// Exp(w) and Jr(w) together, sharing their coefficients (the residuals need both per point).
+inline void ExpAndRightJacobian(const Eigen::Vector3d& w, Eigen::Matrix3d* R, Eigen::Matrix3d* Jr) {
+  const RodriguesCoefficients k = Coefficients(w.squaredNorm());
+  const Eigen::Matrix3d W = Hat(w);
+  const Eigen::Matrix3d W2 = HatSquared(w);
+  *R = Eigen::Matrix3d::Identity() + k.sin_over_a * W + k.one_minus_cos_a2 * W2;
+  *Jr = Eigen::Matrix3d::Identity() - k.one_minus_cos_a2 * W + k.a_minus_sin_a3 * W2;
 }
 
 }  // namespace nodlab::slam

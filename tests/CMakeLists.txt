@@ -8,6 +8,7 @@ add_executable(nodlab_tests
   test_support.cc
   ray_scene_test.cc
   registration_test.cc
+  so3_test.cc
   lidar_odometry_test.cc
   reversal_vibration_test.cc
   accel_filter_test.cc
