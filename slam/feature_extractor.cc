@@ -9,22 +9,11 @@
 namespace nodlab::slam {
 namespace {
 
-// Points in the scan plane, where eq. (1) is defined (the sensor's own frame).
-std::vector<Eigen::Vector2d> PlanePoints(const ScanLine& line) {
-  std::vector<Eigen::Vector2d> q;
-  q.reserve(line.points.size());
-  for (const ScanPoint& p : line.points) {
-    const double a = sensors::Utm30lx::StepAngleRad(p.step);
-    q.emplace_back(p.range_m * std::cos(a), p.range_m * std::sin(a));
-  }
-  return q;
-}
-
 // Eq. (1): c = |sum_j (X_i - X_j)| / (|S| |X_i|) over the window; -1 where the window is not one
 // continuous stretch of the scan.
-std::vector<float> Smoothness(const ScanLine& line, const std::vector<Eigen::Vector2d>& q,
-                              const FeatureConfig& c) {
-  const int n = static_cast<int>(q.size());
+std::vector<float> Smoothness(const ScanLine& line, const FeatureConfig& c) {
+  const auto q = [&](int i) -> const Eigen::Vector2d& { return line.points[i].p_scan; };
+  const int n = static_cast<int>(line.points.size());
   std::vector<float> s(n, -1.0f);
   for (int i = c.half_window; i < n - c.half_window; ++i) {
     bool continuous = true;
@@ -33,8 +22,8 @@ std::vector<float> Smoothness(const ScanLine& line, const std::vector<Eigen::Vec
     }
     if (!continuous) continue;
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-    for (int j = i - c.half_window; j <= i + c.half_window; ++j) sum += q[i] - q[j];
-    s[i] = static_cast<float>(sum.norm() / (2 * c.half_window * q[i].norm()));
+    for (int j = i - c.half_window; j <= i + c.half_window; ++j) sum += q(i) - q(j);
+    s[i] = static_cast<float>(sum.norm() / (2 * c.half_window * q(i).norm()));
   }
   return s;
 }
@@ -98,12 +87,11 @@ void PickRegion(const ScanLine& line, int begin, int end, const std::vector<floa
 
 Features ExtractFeatures(const ScanLine& line, const FeatureConfig& config) {
   Features f;
-  const std::vector<Eigen::Vector2d> q = PlanePoints(line);
-  f.smoothness = Smoothness(line, q, config);
+  f.smoothness = Smoothness(line, config);
   const std::vector<bool> bad = Unreliable(line, config);
-  std::vector<bool> picked(q.size(), false);
-  for (size_t i = 0; i < q.size(); ++i) picked[i] = bad[i] || f.smoothness[i] < 0.0f;
-  const int n = static_cast<int>(q.size());
+  const int n = static_cast<int>(line.points.size());
+  std::vector<bool> picked(n, false);
+  for (int i = 0; i < n; ++i) picked[i] = bad[i] || f.smoothness[i] < 0.0f;
   for (int r = 0; r < config.regions; ++r) {
     PickRegion(line, n * r / config.regions, n * (r + 1) / config.regions, f.smoothness, config,
                &picked, &f);

@@ -15,6 +15,7 @@ namespace nodlab::slam {
 
 struct ScanPoint {
   Eigen::Vector3d p_body;  // where the return was, in the body frame at the point's instant [m]
+  Eigen::Vector2d p_scan;  // the same return in the scan plane (the sensor's x, y), for eq. (1) [m]
   double t_s = 0.0;
   float range_m = 0.0f;
   int step = 0;
@@ -34,9 +35,21 @@ struct AssemblyConfig {
   double min_range_m = 0.3;
 };
 
+// The unit direction of every step's beam in the scan plane, made once rather than a sine and a
+// cosine per return.
+class BeamDirections {
+ public:
+  BeamDirections();
+  // Asserts 0 <= step < Utm30lx::kStepsPerRevolution.
+  const Eigen::Vector2d& operator[](int step) const;
+
+ private:
+  std::vector<Eigen::Vector2d> unit_;
+};
+
 // Nullopt while the servo track does not yet cover the scan.
 std::optional<ScanLine> AssembleScanLine(const sensors::LidarScan& scan, const ServoTrack& servo,
                                          const sensors::LidarMount& mount,
-                                         const AssemblyConfig& config);
+                                         const BeamDirections& beams, const AssemblyConfig& config);
 
 }  // namespace nodlab::slam

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <deque>
+#include <vector>
 
 #include "sensors/sensor_types.h"
 
@@ -23,6 +24,9 @@ class ServoTrack {
   double latest_s() const;
   // Asserts Covers(t_s).
   double AngleAt(double t_s) const;
+  // AngleAt(t0_s + k step_s) for k = 0 .. count - 1, in one pass over the samples. Asserts that
+  // the track covers them all.
+  void AnglesAt(double t0_s, double step_s, int count, std::vector<double>* angles_rad) const;
   // Forgets samples no longer needed for times >= t_s.
   void DropBefore(double t_s);
 

@@ -55,7 +55,7 @@ std::optional<SweepItem> SweepAssembler::Next(const std::function<bool(double)>&
       sweep_t0_s_ = item.scan.t_s;
     }
     item.t0_s = sweep_t0_s_;
-    item.line = AssembleScanLine(item.scan, servo_, mount_, config_.assembly);
+    item.line = AssembleScanLine(item.scan, servo_, mount_, beams_, config_.assembly);
     if (item.line) {
       last_line_end_s_ = item.line->points.empty() ? item.line->t_s : item.line->points.back().t_s;
     }

@@ -61,6 +61,7 @@ class SweepAssembler {
 
   SweepAssemblerConfig config_;
   sensors::LidarMount mount_;
+  BeamDirections beams_;
   ServoTrack servo_;
   SweepDetector detector_;
   std::deque<sensors::LidarScan> pending_;

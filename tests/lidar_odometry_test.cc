@@ -50,6 +50,7 @@ slam::ScanLine Line(int k, const Vector6d& motion) {
     p.step = i;
     p.t_s = s;
     p.range_m = static_cast<float>((q - T_start_body.translation()).norm());
+    p.p_scan = p.range_m * Eigen::Vector2d(std::cos(a), std::sin(a));
     p.p_body = T_start_body.inverse() * q;
     line.points.push_back(p);
   }

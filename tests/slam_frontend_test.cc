@@ -119,7 +119,8 @@ TEST_CASE("scan lines place returns on the airframe frame and drop the airframe 
   scan.intensity.assign(Utm30lx::kSteps, 100u);
   scan.range_m[540] = 0.0f;    // no return
   scan.range_m[1000] = 0.25f;  // behind-left, on a prop
-  const auto line = slam::AssembleScanLine(scan, track, mount, slam::AssemblyConfig{});
+  const auto line =
+      slam::AssembleScanLine(scan, track, mount, slam::BeamDirections(), slam::AssemblyConfig{});
   REQUIRE(line.has_value());
   CHECK(line->points.size() == Utm30lx::kSteps - 2);
   const slam::ScanPoint& ahead = line->points[539];  // step 539, just right of ahead
@@ -129,7 +130,8 @@ TEST_CASE("scan lines place returns on the airframe frame and drop the airframe 
   CHECK(ahead.t_s == Approx(0.01 + 539 * Utm30lx::kStepPeriodS));
   sensors::LidarScan late = scan;
   late.t_s = 0.085;  // its last step is beyond the encoder samples so far
-  CHECK(!slam::AssembleScanLine(late, track, mount, slam::AssemblyConfig{}).has_value());
+  CHECK(!slam::AssembleScanLine(late, track, mount, slam::BeamDirections(), slam::AssemblyConfig{})
+             .has_value());
 }
 
 TEST_CASE("scan lines on a nodding servo agree with the mount's own transform", "[slam]") {
@@ -149,7 +151,7 @@ TEST_CASE("scan lines on a nodding servo agree with the mount's own transform", 
   scan.intensity.assign(Utm30lx::kSteps, 100u);
   slam::AssemblyConfig config;
   config.self_box_min_m.setConstant(1e3);  // nothing is airframe here
-  const auto line = slam::AssembleScanLine(scan, track, mount, config);
+  const auto line = slam::AssembleScanLine(scan, track, mount, slam::BeamDirections(), config);
   REQUIRE(line.has_value());
   REQUIRE(line->points.size() == static_cast<size_t>(Utm30lx::kSteps));
   for (const slam::ScanPoint& p : line->points) {
@@ -157,6 +159,7 @@ TEST_CASE("scan lines on a nodding servo agree with the mount's own transform", 
     const Eigen::Vector3d expected = mount.BodyFromLidar(track.AngleAt(p.t_s)) *
                                      Eigen::Vector3d(3.0 * std::cos(a), 3.0 * std::sin(a), 0.0);
     CHECK((p.p_body - expected).norm() < 1e-12);
+    CHECK((p.p_scan - Eigen::Vector2d(3.0 * std::cos(a), 3.0 * std::sin(a))).norm() < 1e-12);
   }
 }
 
@@ -171,6 +174,7 @@ TEST_CASE("eq. (1) smoothness picks the corners of a box room as edges", "[slam]
     slam::ScanPoint p;
     p.step = i;
     p.range_m = static_cast<float>(t);
+    p.p_scan = Eigen::Vector2d(t * dx, t * dy);
     p.p_body = Eigen::Vector3d(x0 + t * dx, y0 + t * dy, 0);
     line.points.push_back(p);
   }
