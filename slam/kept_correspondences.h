@@ -27,7 +27,11 @@ class KeptCorrespondences {
       correspondence_.resize(i + 1);
     }
     if (t_s_[i] != t_s || (q - queried_[i]).squaredNorm() >= rematch_m * rematch_m) {
+      const bool had = found_[i];
+      const Correspondence before = correspondence_[i];
       found_[i] = find(&correspondence_[i]);
+      changed_ =
+          changed_ || had != found_[i] || (found_[i] && !SameTarget(before, correspondence_[i]));
       t_s_[i] = t_s;
       queried_[i] = q;
     }
@@ -35,12 +39,22 @@ class KeptCorrespondences {
   }
   void Clear() { *this = KeptCorrespondences(); }
 
+  // Whether any Get since StartMatching() gave another line or plane than the one before: a
+  // matching that changed nothing yields the very correspondences the last one did, and a solve
+  // from that one's solution would only give it back.
+  void StartMatching() { changed_ = false; }
+  bool changed() const { return changed_; }
+
  private:
+  static bool SameTarget(const Correspondence& a, const Correspondence& b) {
+    return a.kind == b.kind && a.anchor == b.anchor && a.axis == b.axis;
+  }
   static constexpr double kNever = -1e300;  // no feature's time
   std::vector<double> t_s_;
   std::vector<bool> found_;
   std::vector<Eigen::Vector3d> queried_;
   std::vector<Correspondence> correspondence_;
+  bool changed_ = false;
 };
 
 }  // namespace nodlab::slam

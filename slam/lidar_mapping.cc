@@ -195,7 +195,10 @@ Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, double t0_s, do
   std::vector<Correspondence> last;
   for (int round = 0; round < rounds && map.edges.size() + map.planes.size() > 0; ++round) {
     MappingReport m;
+    kept->StartMatching();
     std::vector<Correspondence> cs = Match(sweep, t0_s, t1_s, T_world_start, ex, map, kept, &m);
+    // The last round's correspondences again: its solution stands.
+    if (round > 0 && !kept->changed()) break;
     if (static_cast<int>(cs.size()) < config_.min_correspondences) {
       if (round == 0) r = m;  // else keep the last round that solved
       break;

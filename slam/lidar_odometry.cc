@@ -108,8 +108,13 @@ Vector6d LidarOdometry::Estimate(const SweepFeatures& current, double t0_s, doub
   OdometryReport r;
   Vector6d x = x0;
   for (int round = 0; round < config_.rounds; ++round) {
-    r = OdometryReport{};
-    const std::vector<Correspondence> cs = Match(current, t0_s, t_s, x, &r);
+    OdometryReport m;
+    kept_edges_.StartMatching();
+    kept_planes_.StartMatching();
+    const std::vector<Correspondence> cs = Match(current, t0_s, t_s, x, &m);
+    // The last round's correspondences again: its solution stands.
+    if (round > 0 && !kept_edges_.changed() && !kept_planes_.changed()) break;
+    r = m;
     if (cs.size() < 10) break;
     x = SolveLm(cs, x, config_.lm, &r.lm);
   }
