@@ -30,7 +30,7 @@ double Distance(const Correspondence& c, const Vector3d& moved, Eigen::RowVector
 }  // namespace
 
 Vector3d ApplyMotion(const Vector6d& x, double s, const Vector3d& p) {
-  return Exp(s * x.head<3>()) * p + s * x.tail<3>();
+  return RotationOperators(s * x.head<3>()).Rotate(p) + s * x.tail<3>();
 }
 
 Pose3 MotionToPose(const Vector6d& x, double s) {
@@ -70,15 +70,14 @@ Correspondence PlaneThrough(const Vector3d& point, double s, const Vector3d& j, 
 }
 
 double Residual(const Correspondence& c, const Vector6d& x, Row6* jacobian) {
-  const Vector3d w = c.s * x.head<3>();
-  Matrix3d R, Jr;
-  ExpAndRightJacobian(w, &R, &Jr);
-  const Vector3d moved = R * c.point + c.s * x.tail<3>();
+  const RotationOperators R(c.s * x.head<3>());
+  const Vector3d moved = R.Rotate(c.point) + c.s * x.tail<3>();
   Eigen::RowVector3d grad;  // d(distance)/d(moved point)
   const double d = Distance(c, moved, &grad);
   if (jacobian) {
     // Row vector through the chain (not matrix products): grad (-R [p]x Jr) s.
-    jacobian->head<3>() = -c.s * (RowTimesHat(grad * R, c.point) * Jr);
+    jacobian->head<3>() =
+        -c.s * R.RowTimesRightJacobian(RowTimesHat(R.RowTimesRotation(grad), c.point));
     jacobian->tail<3>() = grad * c.s;
   }
   return d;
@@ -104,10 +103,9 @@ StartTerms Start(const Vector12d& ex) { return {Exp(ex.head<3>()), RightJacobian
 
 double SweepResidualWith(const Correspondence& c, const Vector12d& ex, const StartTerms& st,
                          Eigen::Matrix<double, 1, 12>* jacobian) {
-  const Vector3d w = c.s * ex.segment<3>(6);
-  Matrix3d Rs, Jrs;
-  ExpAndRightJacobian(w, &Rs, &Jrs);
-  const Vector3d y = Rs * c.point + c.s * ex.tail<3>();  // after the motion, before the correction
+  const RotationOperators Rs(c.s * ex.segment<3>(6));
+  const Vector3d y =
+      Rs.Rotate(c.point) + c.s * ex.tail<3>();  // after the motion, before the correction
   const Matrix3d& Re = st.Re;
   const Vector3d moved = Re * y + ex.segment<3>(3);
   Eigen::RowVector3d grad;
@@ -116,7 +114,8 @@ double SweepResidualWith(const Correspondence& c, const Vector12d& ex, const Sta
     jacobian->segment<3>(0) = -(RowTimesHat(grad * Re, y) * st.dRe);
     jacobian->segment<3>(3) = grad;
     const Eigen::RowVector3d grad_y = grad * Re;
-    jacobian->segment<3>(6) = -c.s * (RowTimesHat(grad_y * Rs, c.point) * Jrs);
+    jacobian->segment<3>(6) =
+        -c.s * Rs.RowTimesRightJacobian(RowTimesHat(Rs.RowTimesRotation(grad_y), c.point));
     jacobian->segment<3>(9) = grad_y * c.s;
   }
   return d;

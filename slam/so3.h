@@ -85,13 +85,33 @@ inline Eigen::Matrix3d RightJacobian(const Eigen::Vector3d& w) {
          k.a_minus_sin_a3 * HatSquared(w);
 }
 
-// Exp(w) and Jr(w) together, sharing their coefficients (the residuals need both per point).
-inline void ExpAndRightJacobian(const Eigen::Vector3d& w, Eigen::Matrix3d* R, Eigen::Matrix3d* Jr) {
-  const RodriguesCoefficients k = Coefficients(w.squaredNorm());
-  const Eigen::Matrix3d W = Hat(w);
-  const Eigen::Matrix3d W2 = HatSquared(w);
-  *R = Eigen::Matrix3d::Identity() + k.sin_over_a * W + k.one_minus_cos_a2 * W2;
-  *Jr = Eigen::Matrix3d::Identity() - k.one_minus_cos_a2 * W + k.a_minus_sin_a3 * W2;
-}
+// Exp(w) and Jr(w) as operators on vectors, from one set of coefficients, without forming either
+// matrix: a residual needs Exp(w) p, g^T Exp(w) and v^T Jr(w) once each, and the matrices cost
+// more to build than those three products.
+class RotationOperators {
+ public:
+  explicit RotationOperators(const Eigen::Vector3d& w) : w_(w), k_(Coefficients(w.squaredNorm())) {}
+  // Exp(w) p = p + sin_a/a (w x p) + (1 - cos a)/a^2 w x (w x p).
+  Eigen::Vector3d Rotate(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d wp = w_.cross(p);
+    return p + k_.sin_over_a * wp + k_.one_minus_cos_a2 * w_.cross(wp);
+  }
+  // g^T Exp(w) = (Exp(-w) g)^T.
+  Eigen::RowVector3d RowTimesRotation(const Eigen::RowVector3d& g) const {
+    const Eigen::Vector3d wg = w_.cross(g.transpose());
+    return (g.transpose() - k_.sin_over_a * wg + k_.one_minus_cos_a2 * w_.cross(wg)).transpose();
+  }
+  // v^T Jr(w) = v^T - (1 - cos a)/a^2 v^T [w]x + (a - sin a)/a^3 v^T [w]x^2, with
+  // v^T [w]x = (v x w)^T.
+  Eigen::RowVector3d RowTimesRightJacobian(const Eigen::RowVector3d& v) const {
+    const Eigen::Vector3d vw = v.transpose().cross(w_);
+    return (v.transpose() - k_.one_minus_cos_a2 * vw + k_.a_minus_sin_a3 * vw.cross(w_))
+        .transpose();
+  }
+
+ private:
+  Eigen::Vector3d w_;
+  RodriguesCoefficients k_;
+};
 
 }  // namespace nodlab::slam

@@ -33,11 +33,9 @@ TEST_CASE("Exp matches Eigen's angle-axis, and Jr finite differences, either sid
   for (double angle : {0.0, 1e-7, 0.05, 0.4, 0.99, 1.01, 2.5}) {
     const Vector3d w = angle * axis;
     const Matrix3d expected = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
-    CHECK((slam::Exp(w) - expected).norm() < 1e-15);
-    Matrix3d R, Jr;
-    slam::ExpAndRightJacobian(w, &R, &Jr);
+    const Matrix3d R = slam::Exp(w);
     CHECK((R - expected).norm() < 1e-15);
-    CHECK((slam::RightJacobian(w) - Jr).norm() < 1e-15);
+    const Matrix3d Jr = slam::RightJacobian(w);
     // d(Exp(w) p)/dw = -Exp(w) [p]x Jr(w).
     const Matrix3d analytic = -R * slam::Hat(p) * Jr;
     const double h = 1e-6;
@@ -46,5 +44,18 @@ TEST_CASE("Exp matches Eigen's angle-axis, and Jr finite differences, either sid
       const Vector3d numeric = (slam::Exp(w + dw) * p - slam::Exp(w - dw) * p) / (2.0 * h);
       CHECK((numeric - analytic.col(i)).norm() < 1e-8);
     }
+  }
+}
+
+TEST_CASE("the rotation operators agree with the matrices they stand for", "[slam]") {
+  const Vector3d p(1.5, -0.7, 2.2);
+  const Eigen::RowVector3d g(0.2, 0.9, -0.4);
+  for (double angle : {0.0, 0.03, 0.7, 1.3}) {
+    const Vector3d w = angle * Vector3d(-0.6, 0.1, 0.79).normalized();
+    const Matrix3d R = slam::Exp(w), Jr = slam::RightJacobian(w);
+    const slam::RotationOperators op(w);
+    CHECK((op.Rotate(p) - R * p).norm() < 1e-14);
+    CHECK((op.RowTimesRotation(g) - g * R).norm() < 1e-14);
+    CHECK((op.RowTimesRightJacobian(g) - g * Jr).norm() < 1e-14);
   }
 }
