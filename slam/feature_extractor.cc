@@ -15,12 +15,15 @@ std::vector<float> Smoothness(const ScanLine& line, const FeatureConfig& c) {
   const auto q = [&](int i) -> const Eigen::Vector2d& { return line.points[i].p_scan; };
   const int n = static_cast<int>(line.points.size());
   std::vector<float> s(n, -1.0f);
+  // gaps_before[i]: how many of the steps between points 0..i skip more than max_step_gap, so a
+  // window's continuity is one subtraction.
+  std::vector<int> gaps_before(n, 0);
+  for (int i = 1; i < n; ++i) {
+    const bool gap = line.points[i].step - line.points[i - 1].step > c.max_step_gap;
+    gaps_before[i] = gaps_before[i - 1] + gap;
+  }
   for (int i = c.half_window; i < n - c.half_window; ++i) {
-    bool continuous = true;
-    for (int j = i - c.half_window; j < i + c.half_window && continuous; ++j) {
-      continuous = line.points[j + 1].step - line.points[j].step <= c.max_step_gap;
-    }
-    if (!continuous) continue;
+    if (gaps_before[i + c.half_window] != gaps_before[i - c.half_window]) continue;
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     for (int j = i - c.half_window; j <= i + c.half_window; ++j) sum += q(i) - q(j);
     s[i] = static_cast<float>(sum.norm() / (2 * c.half_window * q(i).norm()));

@@ -7,20 +7,10 @@
 #include "slam/registration.h"
 
 namespace nodlab::slam {
-namespace {
-
-Pose3 Interpolate(const Pose3& a, const Pose3& b, double w) {
-  Pose3 T = Pose3::Identity();
-  T.linear() =
-      Eigen::Quaterniond(a.linear()).slerp(w, Eigen::Quaterniond(b.linear())).toRotationMatrix();
-  T.translation() = a.translation() + w * (b.translation() - a.translation());
-  return T;
-}
-
-}  // namespace
-
 ImuSweep::ImuSweep(double t0_s, double t1_s, std::vector<double> t_s, std::vector<Pose3> motion)
     : t0_s_(t0_s), t1_s_(t1_s), t_s_(std::move(t_s)), motion_(std::move(motion)) {
+  rotation_.reserve(motion_.size());
+  for (const Pose3& T : motion_) rotation_.emplace_back(T.linear());
   end_ = MotionAt(t1_s);
   end_motion_ = PoseToMotion(end_);
 }
@@ -31,7 +21,11 @@ Pose3 ImuSweep::MotionAt(double t_s) const {
   if (t_s >= t_s_.back()) return motion_.back();
   const size_t k = std::upper_bound(t_s_.begin(), t_s_.end(), t_s) - t_s_.begin();
   const double w = (t_s - t_s_[k - 1]) / (t_s_[k] - t_s_[k - 1]);
-  return Interpolate(motion_[k - 1], motion_[k], w);
+  Pose3 T = Pose3::Identity();
+  T.linear() = rotation_[k - 1].slerp(w, rotation_[k]).toRotationMatrix();
+  T.translation() =
+      motion_[k - 1].translation() + w * (motion_[k].translation() - motion_[k - 1].translation());
+  return T;
 }
 
 Pose3 ImuSweep::DeviationAt(double t_s) const {

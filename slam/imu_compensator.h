@@ -60,6 +60,7 @@ class ImuSweep {
   double t0_s_ = 0.0, t1_s_ = 1.0;
   std::vector<double> t_s_;
   std::vector<Pose3> motion_;
+  std::vector<Eigen::Quaterniond> rotation_;  // of motion_, for interpolation
   Pose3 end_ = Pose3::Identity();
   Eigen::Matrix<double, 6, 1> end_motion_ = Eigen::Matrix<double, 6, 1>::Zero();  // of end_
 };

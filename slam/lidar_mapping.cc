@@ -64,7 +64,10 @@ std::optional<LidarMapping::Nearby> LidarMapping::NeighboursOf(const LocalMap& m
     const Eigen::Vector3d d = n.points[i] - n.centroid;
     cov += d * d.transpose();
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov / k);
+  // The closed-form 3 x 3 solver: a fraction of the iterative one's cost, and as exact here,
+  // where a patch's eigenvalues are far apart (a plane's smallest, a line's largest).
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+  eig.computeDirect(cov / k);
   n.eigenvalues = eig.eigenvalues();
   n.eigenvectors = eig.eigenvectors();
   return n;

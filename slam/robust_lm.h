@@ -101,20 +101,24 @@ Eigen::Matrix<double, N, 1> SolveRobustLm(int count, const ResidualFn& residual,
   if (count > 0) evaluate(x, &res, &J);
   for (r.iterations = 0; r.iterations < config.max_iterations && count > 0; ++r.iterations) {
     const double c = robust_lm::CutOff(res, r.iterations, config);
-    // The normal equations from one blocked product of the rows scaled by sqrt(weight).
+    // The normal equations from one blocked product of the rows scaled by sqrt(weight); rows
+    // beyond the cut-off weigh nothing and are left out.
     double here = prior_cost(x);
+    int weighted = 0;
     for (int i = 0; i < count; ++i) {
-      const double sw = std::sqrt(robust_lm::Weight(res[i], c));
       here += robust_lm::Rho(res[i], c);
-      Jw.row(i) = sw * J.row(i);
-      rw[i] = sw * res[i];
+      const double w = robust_lm::Weight(res[i], c);
+      if (w == 0.0) continue;
+      const double sw = std::sqrt(w);
+      Jw.row(weighted) = sw * J.row(i);
+      rw[weighted++] = sw * res[i];
     }
     // J^T W J is symmetric: one triangle of it (a rank update) is half the products.
     Mat H = prior_information;
-    H.template selfadjointView<Eigen::Lower>().rankUpdate(Jw.transpose());
+    H.template selfadjointView<Eigen::Lower>().rankUpdate(Jw.topRows(weighted).transpose());
     H = H.template selfadjointView<Eigen::Lower>();
     Vec g = prior_information * (x - prior_mean);
-    g.noalias() += Jw.transpose() * rw;
+    g.noalias() += Jw.topRows(weighted).transpose() * rw.head(weighted);
     if (r.iterations == 0) {
       const Eigen::SelfAdjointEigenSolver<Mat> eig(H);
       Mat V = eig.eigenvectors();
