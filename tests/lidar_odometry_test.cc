@@ -9,6 +9,7 @@
 
 #include "sensors/sensor_types.h"
 #include "slam/feature_extractor.h"
+#include "slam/kept_correspondences.h"
 #include "slam/lidar_odometry.h"
 
 using namespace nodlab;
@@ -138,4 +139,45 @@ TEST_CASE("kept correspondences carry over from one estimate of a sweep to the n
   const Vector6d first = never.Estimate(Features(truth, kLines), 0.0, 1.0, guess, nullptr);
   CHECK((again - afresh).norm() > 0.05);
   CHECK((again - first).norm() == Approx(0.0).margin(1e-12));
+}
+
+TEST_CASE("kept correspondences tell a matching that changed nothing from one that did", "[slam]") {
+  // Rounds stop once a matching gives back the last round's lines and planes: changed() must be
+  // false exactly then.
+  slam::KeptCorrespondences kept;
+  const Vector3d q(1.0, 2.0, 3.0);
+  slam::Correspondence plane;
+  plane.kind = slam::Correspondence::Kind::kPlane;
+  plane.anchor = Vector3d(1.0, 2.0, 0.0);
+  plane.axis = Vector3d::UnitZ();
+  int lookups = 0;
+  const auto find = [&](const slam::Correspondence& answer, bool found) {
+    return [&, answer, found](slam::Correspondence* c) {
+      ++lookups;
+      *c = answer;
+      return found;
+    };
+  };
+  kept.StartMatching();
+  REQUIRE(kept.Get(0, 0.5, q, 0.02, find(plane, true)) != nullptr);
+  CHECK(kept.changed());  // a new feature found its plane
+  kept.StartMatching();
+  kept.Get(0, 0.5, q + Vector3d(0.01, 0, 0), 0.02, find(plane, true));
+  CHECK(lookups == 1);  // within the rematch distance: kept, not looked up
+  CHECK(!kept.changed());
+  kept.StartMatching();
+  kept.Get(0, 0.5, q + Vector3d(0.05, 0, 0), 0.02, find(plane, true));
+  CHECK(lookups == 2);     // moved: looked up again,
+  CHECK(!kept.changed());  // but the same plane came back
+  slam::Correspondence tilted = plane;
+  tilted.axis = Vector3d(0.0, 0.1, 1.0).normalized();
+  kept.StartMatching();
+  kept.Get(0, 0.5, q + Vector3d(0.10, 0, 0), 0.02, find(tilted, true));
+  CHECK(kept.changed());  // another plane
+  kept.StartMatching();
+  CHECK(kept.Get(0, 0.5, q + Vector3d(0.15, 0, 0), 0.02, find(tilted, false)) == nullptr);
+  CHECK(kept.changed());  // lost its plane
+  kept.StartMatching();
+  kept.Get(0, 0.5, q + Vector3d(0.20, 0, 0), 0.02, find(tilted, false));
+  CHECK(!kept.changed());  // still none: nothing changed
 }
