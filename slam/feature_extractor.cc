@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
-
-#include "sensors/sensor_types.h"
 
 namespace nodlab::slam {
 namespace {
@@ -32,9 +31,9 @@ std::vector<float> Smoothness(const ScanLine& line, const FeatureConfig& c) {
 }
 
 // Marks points LOAM will not pick: near-parallel surfaces and the far side of occlusions.
-std::vector<bool> Unreliable(const ScanLine& line, const FeatureConfig& c) {
+std::vector<uint8_t> Unreliable(const ScanLine& line, const FeatureConfig& c) {
   const int n = static_cast<int>(line.points.size());
-  std::vector<bool> bad(n, false);
+  std::vector<uint8_t> bad(n, 0);
   for (int i = 1; i + 1 < n; ++i) {
     const double r = line.points[i].range_m;
     const double prev = std::abs(r - line.points[i - 1].range_m);
@@ -55,7 +54,7 @@ std::vector<bool> Unreliable(const ScanLine& line, const FeatureConfig& c) {
 }
 
 void PickRegion(const ScanLine& line, int begin, int end, const std::vector<float>& s,
-                const FeatureConfig& c, std::vector<bool>* picked, Features* f) {
+                const FeatureConfig& c, std::vector<uint8_t>* picked, Features* f) {
   const auto noise = [&](int i) { return 1.05 * c.range_sigma_m / line.points[i].range_m; };
   const auto edge_at = [&](int i) { return c.edge_threshold + c.edge_noise_factor * noise(i); };
   const auto plane_at = [&](int i) { return c.plane_threshold + c.plane_noise_factor * noise(i); };
@@ -91,9 +90,9 @@ void PickRegion(const ScanLine& line, int begin, int end, const std::vector<floa
 Features ExtractFeatures(const ScanLine& line, const FeatureConfig& config) {
   Features f;
   f.smoothness = Smoothness(line, config);
-  const std::vector<bool> bad = Unreliable(line, config);
+  const std::vector<uint8_t> bad = Unreliable(line, config);
   const int n = static_cast<int>(line.points.size());
-  std::vector<bool> picked(n, false);
+  std::vector<uint8_t> picked(n, 0);
   for (int i = 0; i < n; ++i) picked[i] = bad[i] || f.smoothness[i] < 0.0f;
   for (int r = 0; r < config.regions; ++r) {
     PickRegion(line, n * r / config.regions, n * (r + 1) / config.regions, f.smoothness, config,

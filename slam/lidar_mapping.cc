@@ -158,14 +158,16 @@ Vector12d LidarMapping::Register(const SweepFeatures& sweep_in, double t0_s, dou
   const SweepFeatures& sweep = thin;
   const Local map{edge_local_, plane_local_};
   KeptCorrespondences kept;
-  // One round from each start, then the better one goes on.
+  // One short round from each start, then the better one goes on.
+  LmConfig start_lm = config_.lm;
+  start_lm.max_iterations = config_.start_iterations;
   MappingReport best_report;
-  Vector12d best =
-      RegisterFrom(sweep, t0_s, t1_s, T_world_start, x0, prior, map, 1, &kept, &best_report);
+  Vector12d best = RegisterFrom(sweep, t0_s, t1_s, T_world_start, x0, prior, map, 1, start_lm,
+                                &kept, &best_report);
   if (!WithinPrior(x0, prior)) {
     MappingReport other_report;
     const Vector12d other = RegisterFrom(sweep, t0_s, t1_s, T_world_start, prior.mean, prior, map,
-                                         1, &kept, &other_report);
+                                         1, start_lm, &kept, &other_report);
     if (other_report.close_matches > best_report.close_matches) {
       best = other;
       best_report = other_report;
@@ -174,8 +176,9 @@ Vector12d LidarMapping::Register(const SweepFeatures& sweep_in, double t0_s, dou
   if (best_report.registered && config_.rounds > 1) {
     const Vector12d from = best;
     MappingReport more;
-    const Vector12d refined = RegisterFrom(sweep, t0_s, t1_s, T_world_start, Vector6d::Zero(),
-                                           prior, map, config_.rounds - 1, &kept, &more, &from);
+    const Vector12d refined =
+        RegisterFrom(sweep, t0_s, t1_s, T_world_start, Vector6d::Zero(), prior, map,
+                     config_.rounds - 1, config_.lm, &kept, &more, &from);
     if (more.registered) {
       best = refined;
       best_report = more;
@@ -188,8 +191,8 @@ Vector12d LidarMapping::Register(const SweepFeatures& sweep_in, double t0_s, dou
 Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, double t0_s, double t1_s,
                                      const Pose3& T_world_start, const Vector6d& x0,
                                      const MotionPrior& prior, const Local& map, int rounds,
-                                     KeptCorrespondences* kept, MappingReport* report,
-                                     const Vector12d* start) const {
+                                     const LmConfig& lm, KeptCorrespondences* kept,
+                                     MappingReport* report, const Vector12d* start) const {
   MappingReport r;
   Vector12d ex = Vector12d::Zero();
   ex.tail<6>() = x0;
@@ -206,8 +209,7 @@ Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, double t0_s, do
       if (round == 0) r = m;  // else keep the last round that solved
       break;
     }
-    ex = SolveSweepLm(cs, ex, PriorInformation(cs.size(), prior), PriorMean(prior), config_.lm,
-                      &m.lm);
+    ex = SolveSweepLm(cs, ex, PriorInformation(cs.size(), prior), PriorMean(prior), lm, &m.lm);
     m.registered = true;
     r = m;
     last = std::move(cs);

@@ -57,6 +57,10 @@ struct MappingConfig {
   double start_sigma_rad = 0.014;
   // Each round re-matches, so a round needs few iterations.
   LmConfig lm{8};
+  // A start's own round only has to tell which start leads to the better fit; the rounds after
+  // it converge. Half of lm's iterations is enough: by then the bisquare cut-off has closed to
+  // an eighth of its first value.
+  int start_iterations = 4;
 };
 
 // What the sweep's motion should be before the map is consulted: from the velocity carried over
@@ -104,8 +108,9 @@ class LidarMapping {
                                     MappingReport* report) const;
   Vector12d RegisterFrom(const SweepFeatures& sweep, double t0_s, double t1_s,
                          const Pose3& T_world_start, const Vector6d& x0, const MotionPrior& prior,
-                         const Local& map, int rounds, KeptCorrespondences* kept,
-                         MappingReport* report, const Vector12d* start = nullptr) const;
+                         const Local& map, int rounds, const LmConfig& lm,
+                         KeptCorrespondences* kept, MappingReport* report,
+                         const Vector12d* start = nullptr) const;
   Vector12d PriorMean(const MotionPrior& prior) const;
   Matrix12d PriorInformation(size_t correspondences, const MotionPrior& prior) const;
   struct Nearby {
