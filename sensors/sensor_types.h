@@ -97,9 +97,11 @@ struct LidarMount {
   // BodyFromLidar(servo_angle_rad) * p_lidar for one point, by Rodrigues' formula about the hinge
   // axis: one sine and cosine per point instead of a matrix and two matrix products.
   Eigen::Vector3d BodyPoint(double servo_angle_rad, const Eigen::Vector3d& p_lidar) const {
+    return BodyPoint(std::cos(servo_angle_rad), std::sin(servo_angle_rad), p_lidar);
+  }
+  // The same from the angle's cosine c and sine s, for a caller that has them cheaper.
+  Eigen::Vector3d BodyPoint(double c, double s, const Eigen::Vector3d& p_lidar) const {
     const Eigen::Vector3d q = T_hinge_lidar * p_lidar;
-    const double c = std::cos(servo_angle_rad);
-    const double s = std::sin(servo_angle_rad);
     const Eigen::Vector3d turned =
         q * c + axis_hinge.cross(q) * s + axis_hinge * (axis_hinge.dot(q) * (1.0 - c));
     return T_body_hinge * turned;

@@ -3,6 +3,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "slam/so3.h"
+
 namespace nodlab::slam {
 
 BeamDirections::BeamDirections() {
@@ -36,7 +38,9 @@ std::optional<ScanLine> AssembleScanLine(const sensors::LidarScan& scan, const S
     const float r = scan.Range(i);
     if (r <= 0.0f || r < config.min_range_m) continue;
     const Eigen::Vector2d q = static_cast<double>(r) * beams[i];
-    const Eigen::Vector3d p = mount.BodyPoint(angles_rad[i], Eigen::Vector3d(q.x(), q.y(), 0));
+    double c, s;
+    CosSin(angles_rad[i], &c, &s);
+    const Eigen::Vector3d p = mount.BodyPoint(c, s, Eigen::Vector3d(q.x(), q.y(), 0));
     const bool on_airframe = (p.array() >= config.self_box_min_m.array()).all() &&
                              (p.array() <= config.self_box_max_m.array()).all();
     if (on_airframe) continue;

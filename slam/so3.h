@@ -69,6 +69,19 @@ inline RodriguesCoefficients Coefficients(double a2) {
   return {s / a, (1.0 - c) / a2, (a - s) / (a2 * a)};
 }
 
+// The cosine and sine of a: by the series below 1 rad, as exact as std::cos and std::sin there
+// and a fraction of their cost.
+inline void CosSin(double a, double* c, double* s) {
+  if (a * a >= 1.0) {
+    *c = std::cos(a);
+    *s = std::sin(a);
+    return;
+  }
+  const RodriguesCoefficients k = Coefficients(a * a);
+  *c = 1.0 - a * a * k.one_minus_cos_a2;
+  *s = a * k.sin_over_a;
+}
+
 // [w]x^2 = w w^T - |w|^2 I, without the matrix product.
 inline Eigen::Matrix3d HatSquared(const Eigen::Vector3d& w) {
   return w * w.transpose() - w.squaredNorm() * Eigen::Matrix3d::Identity();

@@ -19,6 +19,12 @@ TEST_CASE("Rodrigues' coefficients by series agree with the closed forms", "[sla
     if (a > 1e-2) CHECK(k.one_minus_cos_a2 == Approx((1.0 - std::cos(a)) / (a * a)).epsilon(1e-12));
     if (a > 0.1) CHECK(k.a_minus_sin_a3 == Approx((a - std::sin(a)) / (a * a * a)).epsilon(1e-12));
   }
+  for (double a : {-2.0, -0.9, -1e-3, 0.0, 0.3, 0.99, 1.5}) {
+    double c, s;
+    slam::CosSin(a, &c, &s);
+    CHECK(c == Approx(std::cos(a)).epsilon(1e-15).margin(1e-16));
+    CHECK(s == Approx(std::sin(a)).epsilon(1e-15).margin(1e-16));
+  }
   // The limits at zero.
   const slam::RodriguesCoefficients zero = slam::Coefficients(0.0);
   CHECK(zero.sin_over_a == 1.0);
