@@ -29,51 +29,62 @@ void LidarOdometry::SetReference(const ProjectedSweep& reference) {
   kept_planes_.Clear();
 }
 
-// The reference points nearest q, nearest first, into idx. Bounded: candidates beyond the match
-// distance would be rejected anyway.
-int LidarOdometry::Candidates(const KdTree& tree, const Eigen::Vector3d& q, int* idx) const {
-  double d2[kMaxCandidates];
+// The reference points nearest q, nearest first, offered to pick: the nearest few first, and
+// all `candidates` only when those do not settle it. A bounded search's k nearest are the first
+// k of a larger one's, so the answer is the one a single search of all the candidates gives, at
+// a fraction of its cost (most lookups are settled by their few nearest).
+template <typename PickFn>
+bool LidarOdometry::Search(const KdTree& tree, const Eigen::Vector3d& q, const PickFn& pick) const {
+  constexpr int kFirstCandidates = 6;
   const double max2 = config_.max_match_distance_m * config_.max_match_distance_m;
-  return tree.NearestWithin(q, config_.candidates, max2, idx, d2);
+  int idx[kMaxCandidates];
+  double d2[kMaxCandidates];
+  for (const int k : {std::min(kFirstCandidates, config_.candidates), config_.candidates}) {
+    const int n = tree.NearestWithin(q, k, max2, idx, d2);
+    const Pick result = pick(idx, n);
+    // Fewer than k within reach: a larger search would find no more.
+    if (result != Pick::kMore || n < k) return result == Pick::kFound;
+  }
+  return false;
 }
 
 // Eq. (2)'s line for the edge point p, queried at q: its nearest reference edge j and the nearest
 // edge l on a neighbouring scan line.
 bool LidarOdometry::EdgeAt(const Eigen::Vector3d& q, const Eigen::Vector3d& p,
                            Correspondence* c) const {
-  int idx[kMaxCandidates];
-  const int n = Candidates(edge_tree_, q, idx);
-  if (n < 2) return false;
-  const int line_j = edge_lines_[idx[0]];
-  for (int k = 1; k < n; ++k) {
-    const int line = edge_lines_[idx[k]];
-    if (line == line_j || std::abs(line - line_j) > config_.neighbour_lines) continue;
-    *c = LineThrough(p, 0.0, edge_tree_.points()[idx[0]], edge_tree_.points()[idx[k]]);
-    return true;
-  }
-  return false;
+  return Search(edge_tree_, q, [&](const int* idx, int n) {
+    if (n < 2) return Pick::kMore;
+    const int line_j = edge_lines_[idx[0]];
+    for (int k = 1; k < n; ++k) {
+      const int line = edge_lines_[idx[k]];
+      if (line == line_j || std::abs(line - line_j) > config_.neighbour_lines) continue;
+      *c = LineThrough(p, 0.0, edge_tree_.points()[idx[0]], edge_tree_.points()[idx[k]]);
+      return Pick::kFound;
+    }
+    return Pick::kMore;
+  });
 }
 
 // Eq. (3)'s plane: the nearest reference planar point j, the nearest l on j's scan line and the
 // nearest m on a neighbouring one.
 bool LidarOdometry::PlaneAt(const Eigen::Vector3d& q, const Eigen::Vector3d& p,
                             Correspondence* c) const {
-  int idx[kMaxCandidates];
-  const int n = Candidates(plane_tree_, q, idx);
-  if (n < 3) return false;
-  const int line_j = plane_lines_[idx[0]];
-  int l = -1, m = -1;
-  for (int k = 1; k < n && (l < 0 || m < 0); ++k) {
-    const int line = plane_lines_[idx[k]];
-    if (l < 0 && line == line_j) l = idx[k];
-    if (m < 0 && line != line_j && std::abs(line - line_j) <= config_.neighbour_lines) m = idx[k];
-  }
-  if (l < 0 || m < 0) return false;
-  const auto& pts = plane_tree_.points();
-  const Eigen::Vector3d& j = pts[idx[0]];
-  if ((j - pts[l]).cross(j - pts[m]).norm() < 1e-4) return false;  // collinear
-  *c = PlaneThrough(p, 0.0, j, pts[l], pts[m]);
-  return true;
+  return Search(plane_tree_, q, [&](const int* idx, int n) {
+    if (n < 3) return Pick::kMore;
+    const int line_j = plane_lines_[idx[0]];
+    int l = -1, m = -1;
+    for (int k = 1; k < n && (l < 0 || m < 0); ++k) {
+      const int line = plane_lines_[idx[k]];
+      if (l < 0 && line == line_j) l = idx[k];
+      if (m < 0 && line != line_j && std::abs(line - line_j) <= config_.neighbour_lines) m = idx[k];
+    }
+    if (l < 0 || m < 0) return Pick::kMore;
+    const auto& pts = plane_tree_.points();
+    const Eigen::Vector3d& j = pts[idx[0]];
+    if ((j - pts[l]).cross(j - pts[m]).norm() < 1e-4) return Pick::kNone;  // collinear
+    *c = PlaneThrough(p, 0.0, j, pts[l], pts[m]);
+    return Pick::kFound;
+  });
 }
 
 std::vector<Correspondence> LidarOdometry::Match(const SweepFeatures& current, double t0_s,

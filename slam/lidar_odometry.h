@@ -86,7 +86,11 @@ class LidarOdometry {
  private:
   std::vector<Correspondence> Match(const SweepFeatures& current, double t0_s, double t_s,
                                     const Vector6d& x, OdometryReport* report);
-  int Candidates(const KdTree& tree, const Eigen::Vector3d& q, int* idx) const;
+  // What a lookup made of the nearest candidates so far: a correspondence, none at all, or it
+  // needs more candidates.
+  enum class Pick { kFound, kNone, kMore };
+  template <typename PickFn>
+  bool Search(const KdTree& tree, const Eigen::Vector3d& q, const PickFn& pick) const;
   bool EdgeAt(const Eigen::Vector3d& q, const Eigen::Vector3d& p, Correspondence* c) const;
   bool PlaneAt(const Eigen::Vector3d& q, const Eigen::Vector3d& p, Correspondence* c) const;
 
