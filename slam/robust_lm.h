@@ -38,8 +38,11 @@ struct LmReport {
 
 namespace robust_lm {
 
-inline double CutOff(const std::vector<double>& residuals, int iteration, const LmConfig& config) {
-  std::vector<double> a(residuals.size());
+// `scratch` holds the absolute residuals for the median, kept by the caller between iterations.
+inline double CutOff(const std::vector<double>& residuals, int iteration, const LmConfig& config,
+                     std::vector<double>* scratch) {
+  std::vector<double>& a = *scratch;
+  a.resize(residuals.size());
   for (size_t i = 0; i < a.size(); ++i) a[i] = std::abs(residuals[i]);
   double robust = 0.0;
   if (!a.empty()) {
@@ -84,7 +87,7 @@ Eigen::Matrix<double, N, 1> SolveRobustLm(int count, const ResidualFn& residual,
   Mat keep = Mat::Identity();  // projection onto the constrained directions
   // Residuals and Jacobian rows at x, and at a trial step. A step that is taken brings its own
   // evaluation along, so each iteration evaluates the residuals once, not twice.
-  std::vector<double> res(count), trial_res(count);
+  std::vector<double> res(count), trial_res(count), scratch;
   Eigen::Matrix<double, Eigen::Dynamic, N> J(count, N), trial_J(count, N), Jw(count, N);
   Eigen::VectorXd rw(count);
   const auto evaluate = [&](const Vec& at, std::vector<double>* e,
@@ -100,7 +103,7 @@ Eigen::Matrix<double, N, 1> SolveRobustLm(int count, const ResidualFn& residual,
   };
   if (count > 0) evaluate(x, &res, &J);
   for (r.iterations = 0; r.iterations < config.max_iterations && count > 0; ++r.iterations) {
-    const double c = robust_lm::CutOff(res, r.iterations, config);
+    const double c = robust_lm::CutOff(res, r.iterations, config, &scratch);
     // The normal equations from one blocked product of the rows scaled by sqrt(weight); rows
     // beyond the cut-off weigh nothing and are left out.
     double here = prior_cost(x);
@@ -152,7 +155,7 @@ Eigen::Matrix<double, N, 1> SolveRobustLm(int count, const ResidualFn& residual,
       break;
     }
   }
-  const double c = robust_lm::CutOff(res, r.iterations, config);
+  const double c = robust_lm::CutOff(res, r.iterations, config, &scratch);
   double sum_w = 0.0, sum = 0.0;
   for (double e : res) {
     const double w = robust_lm::Weight(e, c);
