@@ -39,8 +39,10 @@ SlamSession::SlamSession(const scenario::Scenario& scenario, const sim::Simulati
   {
     CpuTimer timer(&slam_cpu_s_);
     // The estimate starts from the take-off pose, so it shares ground_truth.tum's frame.
-    loam_ = std::make_unique<slam::Loam>(scenario::ResolvedSlamConfig(scenario), rig_.mount(),
-                                         BodyPose(sim));
+    const slam::SlamConfig config = scenario::ResolvedSlamConfig(scenario);
+    loam_ = std::make_unique<slam::Loam>(config, rig_.mount(), BodyPose(sim));
+    // The threaded mode maps on the worker's thread, which the timers here do not see.
+    if (config.threaded_mapping) loam_->set_stage_observer(&worker_cpu_);
   }
   if (scenario.output.octomap_resolution_m > 0.0) {
     occupancy_ = std::make_unique<OccupancyMap>(scenario.output.octomap_resolution_m,

@@ -13,6 +13,7 @@ add_library(nodlab_slam
   local_map.cc
   loam.cc
   mapping_job.cc
+  mapping_worker.cc
   registration.cc
   scan_line.cc
   servo_track.cc

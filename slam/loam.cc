@@ -1,6 +1,5 @@
 #include "slam/loam.h"
 
-#include <chrono>
 #include <cstdio>
 
 namespace nodlab::slam {
@@ -22,7 +21,8 @@ Loam::Loam(const SlamConfig& config, const sensors::LidarMount& mount,
       imu_(config.imu),
       odometry_(config.odometry),
       mapping_(config.mapping),
-      T_world_sweep_start_(T_world_body_start) {}
+      T_world_sweep_start_(T_world_body_start),
+      worker_(config.threaded_mapping ? std::make_unique<MappingWorker>(mapping_) : nullptr) {}
 
 void Loam::AddImu(const sensors::ImuSample& sample) {
   imu_.Add(sample);
@@ -164,12 +164,9 @@ void Loam::FinishSweep(double t1_s) {
   RunOdometry(t1_s);
   const ImuSweep imu = ImuFor(sweep_t0_s_, t1_s);
   MappingJob job = PrepareMapping(t1_s, imu);
-  if (config_.threaded_mapping) {
+  if (worker_) {
     StartProvisionally(job);
-    mapping_in_flight_ = std::async(std::launch::async, [this, job = std::move(job)]() mutable {
-      RunMappingJob(mapping_, &job);
-      return std::move(job);
-    });
+    worker_->Start(std::move(job), observer_);
   } else {
     {
       const StageScope scope(observer_, SlamStage::kMapping);
@@ -233,11 +230,12 @@ void Loam::TakeMapping(const MappingJob& job) {
 
 // Threaded mode: takes up the worker's answer once it is there (or waits for it).
 void Loam::CollectFinishedMapping(bool wait) {
-  if (!mapping_in_flight_.valid()) return;
-  if (!wait && mapping_in_flight_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
-    return;
+  if (!worker_ || !worker_->in_flight()) return;
+  if (wait) {
+    TakeMapping(worker_->Take());
+  } else if (std::optional<MappingJob> job = worker_->TakeIfDone()) {
+    TakeMapping(*job);
   }
-  TakeMapping(mapping_in_flight_.get());
 }
 
 void Loam::StartNextSweep(double t_s) {
@@ -257,8 +255,9 @@ void Loam::Finish() {
 }
 
 Loam::~Loam() {
-  // The worker uses this object's map: it must be done before the map goes.
-  if (mapping_in_flight_.valid()) mapping_in_flight_.wait();
+  // The worker writes to this object's map: it must be done (its job finished, its thread
+  // ended) before the map goes. The member order ensures it too; this says it.
+  worker_.reset();
 }
 
 std::vector<RegisteredSweep> Loam::TakeSweeps() {

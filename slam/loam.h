@@ -13,12 +13,13 @@
 // end, so results never depend on thread timing. Threaded real-time (flight): as in LOAM, mapping
 // runs on a worker thread while odometry goes on with the next sweep from the odometry's own end
 // pose; the map's correction is taken up as soon as the worker is done, at the latest at the next
-// sweep's end. Results then depend on when the worker finishes.
+// sweep's end. Results then depend on when the worker finishes. The worker is one thread, owned
+// by this object for its whole life (MappingWorker).
 #pragma once
 
 #include <cassert>
 #include <deque>
-#include <future>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,7 @@
 #include "slam/lidar_mapping.h"
 #include "slam/lidar_odometry.h"
 #include "slam/mapping_job.h"
+#include "slam/mapping_worker.h"
 #include "slam/stage_observer.h"
 #include "slam/sweep_assembler.h"
 
@@ -104,13 +106,14 @@ class Loam {
   std::vector<PoseEstimate> TakePoses();
   // The sweeps registered since the last call, for map outputs (occupancy grids, logs).
   std::vector<RegisteredSweep> TakeSweeps();
-  // Told when each stage begins and ends (for benchmarks); null for none.
+  // Told when each stage begins and ends (for benchmarks and CPU accounting); null for none. In
+  // the threaded mode, the mapping stage is reported from the worker's thread (stage_observer.h).
   void set_stage_observer(StageObserver* observer) { observer_ = observer; }
   const std::vector<SlamEvent>& events() const { return events_; }
   const SlamStats& stats() const { return stats_; }
   // The map. In the threaded mode, read it only after Finish(): the worker may be adding to it.
   const LidarMapping& mapping() const {
-    assert(!mapping_in_flight_.valid() && "the worker may be adding to the map");
+    assert(!(worker_ && worker_->in_flight()) && "the worker may be adding to the map");
     return mapping_;
   }
 
@@ -150,7 +153,9 @@ class Loam {
   double partial_t_s_ = 0.0;
   Pose3 T_world_sweep_start_;  // mapping pose of the body at the sweep's start
 
-  std::future<MappingJob> mapping_in_flight_;  // threaded mode: the worker's job
+  // Threaded mode only (null in lockstep). After mapping_, so that it is gone, its job done,
+  // before the map it writes to.
+  std::unique_ptr<MappingWorker> worker_;
 
   StageObserver* observer_ = nullptr;
   std::vector<PoseEstimate> poses_;

@@ -1,5 +1,11 @@
 // A hook that lets a caller time the SLAM core's stages without the core reading a clock: the
 // benchmark's observer reads one, a flight build passes none.
+//
+// Threads: a stage's Begin and End come from the thread that runs the stage, so a thread CPU
+// clock read in them times that stage's work. In lockstep that is always the caller's thread. In
+// the threaded mode, kMapping's come from the mapping worker's thread, while the caller's thread
+// may be inside kFeatures or kOdometry: an observer keeps what it records for kMapping apart from
+// the rest, and reads it from the caller's thread only after Loam::Finish (or synchronises).
 #pragma once
 
 namespace nodlab::slam {
