@@ -25,6 +25,7 @@ add_executable(nodlab_tests
   metrics_cli_test.cc
   metrics_json_test.cc
   map_thinning_test.cc
+  mapping_worker_test.cc
   report_cli_test.cc
   report_html_test.cc
   map_accuracy_test.cc
@@ -41,6 +42,7 @@ add_executable(nodlab_tests
   servo_motor_test.cc
   slam_frontend_test.cc
   surface_distance_test.cc
+  threaded_mapping_test.cc
   trajectory_metrics_test.cc
   trajectory_test.cc
   tum_trajectory_test.cc
