@@ -129,6 +129,16 @@ std::vector<pid_t> ThreadsNamed(const std::string& name) {
   return found;
 }
 
+// Whether no thread of that name is left, allowing the kernel a moment to reap one that was just
+// joined (its /proc entry may outlive the join briefly).
+bool NoThreadNamed(const std::string& name) {
+  for (int k = 0; k < 200; ++k) {
+    if (ThreadsNamed(name).empty()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
 // A thread's CPU time as the kernel accounts it [s] (schedstat: nanoseconds on a CPU).
 double KernelThreadCpuSeconds(pid_t tid) {
   std::ifstream schedstat("/proc/self/task/" + std::to_string(tid) + "/schedstat");
@@ -160,7 +170,7 @@ TEST_CASE("threaded LOAM maps every sweep once, on one thread of its own, each w
   CHECK(worker != ThreadId());
   CHECK(ThreadsNamed("slam-mapping") == std::vector<pid_t>{worker});
   loam.reset();
-  CHECK(ThreadsNamed("slam-mapping").empty());  // the thread ends with its Loam
+  CHECK(NoThreadNamed("slam-mapping"));  // the thread ends with its Loam
 
   // Poses go forward in time, and each sweep's end has its pose: the map's, or the odometry's
   // stand-in while the map had not answered.
@@ -189,7 +199,7 @@ TEST_CASE("threaded LOAM destroyed while a sweep is being mapped waits for that 
   loam.reset();
   CHECK(stages.ended == 1);  // the destructor returned only once the mapping was done
   releaser.join();
-  CHECK(ThreadsNamed("slam-mapping").empty());
+  CHECK(NoThreadNamed("slam-mapping"));
 }
 
 TEST_CASE("slam_cpu_s counts the mapping thread's CPU time in the threaded mode",
