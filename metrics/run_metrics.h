@@ -24,7 +24,8 @@ struct RunCost {
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   double realtime_factor = 0.0;      // sim time over wall time
-  std::optional<double> slam_cpu_s;  // thread CPU time inside the SLAM core; absent without SLAM
+  std::optional<double> slam_cpu_s;  // CPU time inside the SLAM core (with the threaded mode's
+                                     // mapping worker); absent without SLAM
   double peak_rss_mb = 0.0;          // the process's resident-set high-water mark
 };
 
