@@ -64,8 +64,10 @@ std::optional<LidarMapping::Nearby> LidarMapping::NeighboursOf(const LocalMap& m
     const Eigen::Vector3d d = n.points[i] - n.centroid;
     cov += d * d.transpose();
   }
-  // The closed-form 3 x 3 solver: a fraction of the iterative one's cost, and as exact here,
-  // where a patch's eigenvalues are far apart (a plane's smallest, a line's largest).
+  // The closed-form 3 x 3 solver: a fraction of the iterative one's cost. It loses accuracy only
+  // for nearly equal eigenvalues, and the ones used here are told apart from the others (a
+  // plane's smallest, a line's largest); the seeds and gates moved no more than other rounding
+  // changes move them.
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
   eig.computeDirect(cov / k);
   n.eigenvalues = eig.eigenvalues();
@@ -203,7 +205,7 @@ Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, double t0_s, do
     MappingReport m;
     kept->StartMatching();
     std::vector<Correspondence> cs = Match(sweep, t0_s, t1_s, T_world_start, ex, map, kept, &m);
-    // The last round's correspondences again: its solution stands.
+    // The last round's correspondences again (KeptCorrespondences::changed()): its answer stands.
     if (round > 0 && !kept->changed()) break;
     if (static_cast<int>(cs.size()) < config_.min_correspondences) {
       if (round == 0) r = m;  // else keep the last round that solved

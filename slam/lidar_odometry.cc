@@ -123,7 +123,7 @@ Vector6d LidarOdometry::Estimate(const SweepFeatures& current, double t0_s, doub
     kept_edges_.StartMatching();
     kept_planes_.StartMatching();
     const std::vector<Correspondence> cs = Match(current, t0_s, t_s, x, &m);
-    // The last round's correspondences again: its solution stands.
+    // The last round's correspondences again (KeptCorrespondences::changed()): its answer stands.
     if (round > 0 && !kept_edges_.changed() && !kept_planes_.changed()) break;
     r = m;
     if (cs.size() < 10) break;
