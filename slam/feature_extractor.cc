@@ -21,11 +21,16 @@ std::vector<float> Smoothness(const ScanLine& line, const FeatureConfig& c) {
     const bool gap = line.points[i].step - line.points[i - 1].step > c.max_step_gap;
     gaps_before[i] = gaps_before[i - 1] + gap;
   }
-  for (int i = c.half_window; i < n - c.half_window; ++i) {
-    if (gaps_before[i + c.half_window] != gaps_before[i - c.half_window]) continue;
-    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-    for (int j = i - c.half_window; j <= i + c.half_window; ++j) sum += q(i) - q(j);
-    s[i] = static_cast<float>(sum.norm() / (2 * c.half_window * q(i).norm()));
+  // The window sum from prefix sums of the points: sum_j (X_i - X_j) = |S| X_i - sum_j X_j, one
+  // subtraction per point rather than a loop over the window. The prefix sums stay below 1e5 m,
+  // so their rounding (1e-11 m) is far below any sum that decides a feature.
+  std::vector<Eigen::Vector2d> prefix(n + 1, Eigen::Vector2d::Zero());
+  for (int i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + q(i);
+  const int h = c.half_window;
+  for (int i = h; i < n - h; ++i) {
+    if (gaps_before[i + h] != gaps_before[i - h]) continue;
+    const Eigen::Vector2d sum = (2 * h + 1) * q(i) - (prefix[i + h + 1] - prefix[i - h]);
+    s[i] = static_cast<float>(sum.norm() / (2 * h * q(i).norm()));
   }
   return s;
 }
