@@ -206,3 +206,45 @@ TEST_CASE("eq. (1) smoothness picks the corners of a box room as edges", "[slam]
   CHECK(f.flat.size() == 4u * 4u);
   CHECK(f.less_flat.size() > 100u);
 }
+
+TEST_CASE("eq. (1) smoothness equals its definition term by term, and skips windows over gaps",
+          "[slam]") {
+  // A noisy, bumpy scan of a far wall (ranges up to 30 m, where the window sums' rounding would
+  // show) with runs of missing returns.
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  slam::ScanLine line;
+  for (int i = 0; i < Utm30lx::kSteps; ++i) {
+    if ((i / 37) % 5 == 4 && i % 37 < 4) continue;  // a gap of 4 steps every 185
+    const double a = Utm30lx::StepAngleRad(i);
+    const double r = 20.0 + 10.0 * std::sin(0.01 * i) + noise(rng);
+    slam::ScanPoint p;
+    p.step = i;
+    p.range_m = static_cast<float>(r);
+    p.p_scan = Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
+    p.p_body = Eigen::Vector3d(p.p_scan.x(), p.p_scan.y(), 0.0);
+    line.points.push_back(p);
+  }
+  const slam::FeatureConfig config;
+  const slam::Features f = slam::ExtractFeatures(line, config);
+  const int h = config.half_window;
+  const int n = static_cast<int>(line.points.size());
+  int computed = 0;
+  for (int i = 0; i < n; ++i) {
+    bool continuous = i >= h && i + h < n;
+    for (int j = i - h + 1; continuous && j <= i + h; ++j) {
+      continuous = line.points[j].step - line.points[j - 1].step <= config.max_step_gap;
+    }
+    INFO("point " << i << " at step " << line.points[i].step);
+    if (!continuous) {
+      CHECK(f.smoothness[i] < 0.0f);
+      continue;
+    }
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (int j = i - h; j <= i + h; ++j) sum += line.points[i].p_scan - line.points[j].p_scan;
+    const double c = sum.norm() / (2 * h * line.points[i].p_scan.norm());
+    CHECK(std::abs(f.smoothness[i] - c) <= 1e-6 * c + 1e-9);
+    ++computed;
+  }
+  CHECK(computed > n * 3 / 4);
+}
