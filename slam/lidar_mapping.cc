@@ -106,12 +106,13 @@ std::vector<Correspondence> LidarMapping::Match(const SweepFeatures& sweep, doub
                                                 double t1_s, const Pose3& T_world_start,
                                                 const Vector12d& ex, const Local& map,
                                                 KeptCorrespondences* kept,
-                                                MappingReport* report) const {
+                                                MappingReport* report, int stride) const {
   const Pose3 T_start_world = T_world_start.inverse();
   const Pose3 T_world_corrected = T_world_start * MotionToPose(ex.head<6>());
   const Vector6d x = ex.tail<6>();
   std::vector<Correspondence> cs;
   const auto add = [&](const FeaturePoint& f, bool edge, size_t i) {
+    if (i % stride != 0) return;
     const double s = t1_s > t0_s ? (f.t_s - t0_s) / (t1_s - t0_s) : 1.0;
     const Eigen::Vector3d world = T_world_corrected * ApplyMotion(x, s, f.p_body);
     const Correspondence* found =
@@ -164,12 +165,13 @@ Vector12d LidarMapping::Register(const SweepFeatures& sweep_in, double t0_s, dou
   LmConfig start_lm = config_.lm;
   start_lm.max_iterations = config_.start_iterations;
   MappingReport best_report;
+  const int stride = config_.start_stride;
   Vector12d best = RegisterFrom(sweep, t0_s, t1_s, T_world_start, x0, prior, map, 1, start_lm,
-                                &kept, &best_report);
+                                &kept, &best_report, nullptr, stride);
   if (!WithinPrior(x0, prior)) {
     MappingReport other_report;
     const Vector12d other = RegisterFrom(sweep, t0_s, t1_s, T_world_start, prior.mean, prior, map,
-                                         1, start_lm, &kept, &other_report);
+                                         1, start_lm, &kept, &other_report, nullptr, stride);
     if (other_report.close_matches > best_report.close_matches) {
       best = other;
       best_report = other_report;
@@ -194,7 +196,8 @@ Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, double t0_s, do
                                      const Pose3& T_world_start, const Vector6d& x0,
                                      const MotionPrior& prior, const Local& map, int rounds,
                                      const LmConfig& lm, KeptCorrespondences* kept,
-                                     MappingReport* report, const Vector12d* start) const {
+                                     MappingReport* report, const Vector12d* start,
+                                     int stride) const {
   MappingReport r;
   Vector12d ex = Vector12d::Zero();
   ex.tail<6>() = x0;
@@ -204,7 +207,8 @@ Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, double t0_s, do
   for (int round = 0; round < rounds && map.edges.size() + map.planes.size() > 0; ++round) {
     MappingReport m;
     kept->StartMatching();
-    std::vector<Correspondence> cs = Match(sweep, t0_s, t1_s, T_world_start, ex, map, kept, &m);
+    std::vector<Correspondence> cs =
+        Match(sweep, t0_s, t1_s, T_world_start, ex, map, kept, &m, stride);
     // The last round's correspondences again (KeptCorrespondences::changed()): its answer stands.
     if (round > 0 && !kept->changed()) break;
     if (static_cast<int>(cs.size()) < config_.min_correspondences) {
