@@ -11,6 +11,10 @@ namespace {
 
 double Fraction(double t, double t0, double t1) { return t1 > t0 ? (t - t0) / (t1 - t0) : 1.0; }
 
+// The first search's candidates; as many of the nearest must lie on a plane for it to be kept.
+constexpr int kFirstCandidates = 6;
+constexpr int kPlaneCheckPoints = kFirstCandidates;
+
 }  // namespace
 
 LidarOdometry::LidarOdometry(const OdometryConfig& config) : config_(config) {
@@ -35,7 +39,6 @@ void LidarOdometry::SetReference(const ProjectedSweep& reference) {
 // a fraction of its cost (most lookups are settled by their few nearest).
 template <typename PickFn>
 bool LidarOdometry::Search(const KdTree& tree, const Eigen::Vector3d& q, const PickFn& pick) const {
-  constexpr int kFirstCandidates = 6;
   const double max2 = config_.max_match_distance_m * config_.max_match_distance_m;
   int idx[kMaxCandidates];
   double d2[kMaxCandidates];
@@ -83,6 +86,12 @@ bool LidarOdometry::PlaneAt(const Eigen::Vector3d& q, const Eigen::Vector3d& p,
     const Eigen::Vector3d& j = pts[idx[0]];
     if ((j - pts[l]).cross(j - pts[m]).norm() < 1e-4) return Pick::kNone;  // collinear
     *c = PlaneThrough(p, 0.0, j, pts[l], pts[m]);
+    // The nearest candidates are the same whichever search found them (Search), so this is too.
+    for (int k = 0; k < std::min(n, kPlaneCheckPoints); ++k) {
+      if (std::abs((pts[idx[k]] - j).dot(c->axis)) > config_.plane_max_offset_m) {
+        return Pick::kNone;
+      }
+    }
     return Pick::kFound;
   });
 }

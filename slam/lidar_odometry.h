@@ -53,6 +53,12 @@ struct OdometryConfig {
   int neighbour_lines = 3;
   // Farthest a correspondence may be [m].
   double max_match_distance_m = 1.0;
+  // Eq. (3)'s plane through j, l and m is kept only if the reference's nearest points to the
+  // feature (up to six) all lie within this distance of it. Three points that straddle two
+  // surfaces, such as a floor and a wall near their corner, make a plane tilted between them
+  // whose normal pulls along directions neither surface constrains (along a corridor's axis:
+  // the first short sweep of the held-out corridor) [m].
+  double plane_max_offset_m = 0.02;
   // A feature that has moved less than this since its correspondence was found keeps it, from
   // round to round and from one estimate of the sweep to the next (LOAM's odometry re-finds its
   // correspondences only every fifth iteration) [m].

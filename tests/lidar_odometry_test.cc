@@ -181,3 +181,49 @@ TEST_CASE("kept correspondences tell a matching that changed nothing from one th
   kept.Get(0, 0.5, q + Vector3d(0.20, 0, 0), 0.02, find(tilted, false));
   CHECK(!kept.changed());  // still none: nothing changed
 }
+
+namespace {
+
+// One planar feature at `p` against a hand-made reference, with the plane check at
+// `max_offset_m`: how many plane correspondences the odometry made.
+int PlaneMatchesAt(const slam::ProjectedSweep& reference, const Vector3d& p, double max_offset_m) {
+  slam::OdometryConfig config;
+  config.plane_max_offset_m = max_offset_m;
+  slam::LidarOdometry odometry(config);
+  odometry.SetReference(reference);
+  slam::SweepFeatures current;
+  current.flat.push_back({p, 0.5, 0});
+  slam::OdometryReport report;
+  odometry.Estimate(current, 0.0, 1.0, Vector6d::Zero(), &report);
+  return report.plane_matches;
+}
+
+void AddRow(slam::ProjectedSweep* reference, int line, double y, double z) {
+  for (double x = -1.0; x <= 1.0 + 1e-9; x += 0.2) {
+    reference->planes.push_back(Vector3d(x, y, z));
+    reference->plane_lines.push_back(line);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("eq. (3)'s plane is refused where j, l and m straddle a floor and a wall", "[slam]") {
+  // A floor at z = -1.5 meeting a wall at y = 0.9. Near the corner the nearest reference point j
+  // and the nearest on its line l lie on the floor, the nearest on a neighbouring line m on the
+  // wall just above it: the plane through them is tilted 63 degrees between the two surfaces,
+  // and the floor's next row lies 4.5 cm off it.
+  slam::ProjectedSweep corner;
+  AddRow(&corner, 0, 0.8, -1.5);   // floor, by the wall
+  AddRow(&corner, 1, 0.9, -1.45);  // wall, 5 cm up
+  AddRow(&corner, 2, 0.7, -1.5);   // floor, farther out
+  const Vector3d by_corner(0.0, 0.82, -1.49);
+  CHECK(PlaneMatchesAt(corner, by_corner, 1e9) == 1);  // no check: the tilted plane is taken
+  CHECK(PlaneMatchesAt(corner, by_corner, slam::OdometryConfig().plane_max_offset_m) == 0);
+  // Out on the floor, with floor rows on either side, the plane is the floor: kept.
+  slam::ProjectedSweep floor;
+  AddRow(&floor, 0, 0.3, -1.5);
+  AddRow(&floor, 1, 0.4, -1.5);
+  AddRow(&floor, 2, 0.2, -1.5);
+  CHECK(PlaneMatchesAt(floor, Vector3d(0.0, 0.32, -1.49),
+                       slam::OdometryConfig().plane_max_offset_m) == 1);
+}
