@@ -43,6 +43,9 @@ LidarMapping::LidarMapping(const MappingConfig& config)
     throw std::invalid_argument("MappingConfig::neighbours must be within 3.." +
                                 std::to_string(LocalMap::kMaxK));
   }
+  if (config.start_stride < 1) {
+    throw std::invalid_argument("MappingConfig::start_stride must be at least 1");
+  }
 }
 
 // The point's k nearest map neighbours, analysed, if they are all close enough.

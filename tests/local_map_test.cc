@@ -124,6 +124,8 @@ TEST_CASE("neighbour counts beyond a bounded search's reach are refused, not cla
   CHECK_THROWS_AS(LidarMapping(mapping), std::invalid_argument);
   mapping.neighbours = 5;
   CHECK_NOTHROW(LidarMapping(mapping));
+  mapping.start_stride = 0;  // would divide by zero when the starts pick their features
+  CHECK_THROWS_AS(LidarMapping(mapping), std::invalid_argument);
   OdometryConfig odometry;
   odometry.candidates = KdTree::kMaxBoundedK + 1;
   CHECK_THROWS_AS(LidarOdometry(odometry), std::invalid_argument);
