@@ -108,8 +108,8 @@ bool LidarMapping::PlaneAt(const LocalMap& map, const Eigen::Vector3d& p, Corres
 std::vector<Correspondence> LidarMapping::Match(const SweepFeatures& sweep, double t0_s,
                                                 double t1_s, const Pose3& T_world_start,
                                                 const Vector12d& ex, const Local& map,
-                                                KeptCorrespondences* kept,
-                                                MappingReport* report, int stride) const {
+                                                KeptCorrespondences* kept, MappingReport* report,
+                                                int stride) const {
   const Pose3 T_start_world = T_world_start.inverse();
   const Pose3 T_world_corrected = T_world_start * MotionToPose(ex.head<6>());
   const Vector6d x = ex.tail<6>();
