@@ -43,7 +43,7 @@ class KeptCorrespondences {
   // matching that changed nothing yields the very correspondences the last one did. Solving them
   // again from that solve's answer would run the same bisquare schedule from (nearly) the same
   // start; in the traces looked at it came back to the same answer, but it is not guaranteed to
-  // to the last bit, which is why stopping there changed results slightly.
+  // the last bit, which is why stopping there changed results slightly.
   void StartMatching() { changed_ = false; }
   bool changed() const { return changed_; }
 

@@ -168,13 +168,13 @@ Vector12d LidarMapping::Register(const SweepFeatures& sweep_in, double t0_s, dou
   LmConfig start_lm = config_.lm;
   start_lm.max_iterations = config_.start_iterations;
   MappingReport best_report;
-  const int stride = config_.start_stride;
   Vector12d best = RegisterFrom(sweep, t0_s, t1_s, T_world_start, x0, prior, map, 1, start_lm,
-                                &kept, &best_report, nullptr, stride);
+                                &kept, &best_report, nullptr, config_.start_stride);
   if (!WithinPrior(x0, prior)) {
     MappingReport other_report;
-    const Vector12d other = RegisterFrom(sweep, t0_s, t1_s, T_world_start, prior.mean, prior, map,
-                                         1, start_lm, &kept, &other_report, nullptr, stride);
+    const Vector12d other =
+        RegisterFrom(sweep, t0_s, t1_s, T_world_start, prior.mean, prior, map, 1, start_lm, &kept,
+                     &other_report, nullptr, config_.start_stride);
     if (other_report.close_matches > best_report.close_matches) {
       best = other;
       best_report = other_report;

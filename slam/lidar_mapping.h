@@ -63,7 +63,7 @@ struct MappingConfig {
   int start_iterations = 4;
   // A start's round matches every start_stride-th feature: telling the starts apart and bringing
   // the better one near the solution needs far fewer than the refinement, which matches them all.
-  // At 2, 12% fewer instructions in all.
+  // At 2, 11% fewer instructions in all.
   int start_stride = 2;
 };
 
@@ -109,7 +109,7 @@ class LidarMapping {
   std::vector<Correspondence> Match(const SweepFeatures& sweep, double t0_s, double t1_s,
                                     const Pose3& T_world_start, const Vector12d& ex,
                                     const Local& map, KeptCorrespondences* kept,
-                                    MappingReport* report, int stride = 1) const;
+                                    MappingReport* report, int stride) const;
   Vector12d RegisterFrom(const SweepFeatures& sweep, double t0_s, double t1_s,
                          const Pose3& T_world_start, const Vector6d& x0, const MotionPrior& prior,
                          const Local& map, int rounds, const LmConfig& lm,

@@ -11,9 +11,9 @@ namespace {
 
 double Fraction(double t, double t0, double t1) { return t1 > t0 ? (t - t0) / (t1 - t0) : 1.0; }
 
-// The first search's candidates; as many of the nearest must lie on a plane for it to be kept.
+// The first search's candidates, and as many of the nearest must lie on an eq. (3) plane for it
+// to be kept: no more, so that the check sees the same points whichever search found the plane.
 constexpr int kFirstCandidates = 6;
-constexpr int kPlaneCheckPoints = kFirstCandidates;
 
 }  // namespace
 
@@ -86,8 +86,7 @@ bool LidarOdometry::PlaneAt(const Eigen::Vector3d& q, const Eigen::Vector3d& p,
     const Eigen::Vector3d& j = pts[idx[0]];
     if ((j - pts[l]).cross(j - pts[m]).norm() < 1e-4) return Pick::kNone;  // collinear
     *c = PlaneThrough(p, 0.0, j, pts[l], pts[m]);
-    // The nearest candidates are the same whichever search found them (Search), so this is too.
-    for (int k = 0; k < std::min(n, kPlaneCheckPoints); ++k) {
+    for (int k = 0; k < std::min(n, kFirstCandidates); ++k) {
       if (std::abs((pts[idx[k]] - j).dot(c->axis)) > config_.plane_max_offset_m) {
         return Pick::kNone;
       }
