@@ -90,10 +90,16 @@ Eigen::Matrix<double, N, 1> SolveRobustLm(int count, const ResidualFn& residual,
   std::vector<double> res(count), trial_res(count), scratch;
   Eigen::Matrix<double, Eigen::Dynamic, N> J(count, N), trial_J(count, N), Jw(count, N);
   Eigen::VectorXd rw(count);
+  // Without rows, only the residuals: the last iteration's trial needs no Jacobian, since no
+  // step follows it.
   const auto evaluate = [&](const Vec& at, std::vector<double>* e,
                             Eigen::Matrix<double, Eigen::Dynamic, N>* rows) {
     Row row;
     for (int i = 0; i < count; ++i) {
+      if (rows == nullptr) {
+        (*e)[i] = residual(i, at, nullptr);
+        continue;
+      }
       (*e)[i] = residual(i, at, &row);
       rows->row(i) = row;
     }
@@ -136,7 +142,8 @@ Eigen::Matrix<double, N, 1> SolveRobustLm(int count, const ResidualFn& residual,
     Mat A = H;
     A.diagonal() += lambda * H.diagonal().cwiseMax(1e-9);
     const Vec step = keep * A.ldlt().solve(-g);
-    evaluate(x + step, &trial_res, &trial_J);
+    const bool last = r.iterations + 1 == config.max_iterations;
+    evaluate(x + step, &trial_res, last ? nullptr : &trial_J);
     double there = prior_cost(x + step);
     for (int i = 0; i < count; ++i) there += robust_lm::Rho(trial_res[i], c);
     if (there <= here) {
