@@ -42,7 +42,9 @@ void Loam::AddScan(const sensors::LidarScan& scan) {
 void Loam::Process() {
   CollectFinishedMapping(/*wait=*/false);
   const auto covered = [this](double t_s) { return !config_.use_imu || imu_.Covers(t_s); };
-  while (true) {
+  // The check outside the stage: most samples bring no item, and a stage costs its observer two
+  // clock reads.
+  while (assembler_.HasNext(covered)) {
     std::optional<SweepItem> item;
     {
       const StageScope scope(observer_, SlamStage::kFeatures);

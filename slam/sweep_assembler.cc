@@ -38,6 +38,10 @@ void SweepAssembler::EndSweep(double t1_s) {
   }
 }
 
+bool SweepAssembler::HasNext(const std::function<bool(double)>& covered) const {
+  return !ready_.empty() || (!pending_.empty() && Ready(pending_.front(), covered));
+}
+
 std::optional<SweepItem> SweepAssembler::Next(const std::function<bool(double)>& covered) {
   if (ready_.empty() && !pending_.empty() && Ready(pending_.front(), covered)) {
     SweepItem item;

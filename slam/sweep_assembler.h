@@ -49,6 +49,9 @@ class SweepAssembler {
 
   // The next item once it is certain, given whether the caller's other streams cover a time.
   std::optional<SweepItem> Next(const std::function<bool(double t_s)>& covered);
+  // Whether Next() would give an item now: a check, without the assembly work, so that a caller
+  // timing that work does not read its clock for every sample that brings nothing.
+  bool HasNext(const std::function<bool(double t_s)>& covered) const;
   // The open sweep's end at the end of the data (its last point), if it has any length. Call it
   // once Next() has nothing more.
   std::optional<SweepItem> Finish();

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include "slam/feature_extractor.h"
@@ -64,8 +65,16 @@ TEST_CASE("the sweep assembler ends sweeps at reversals and gives each scan to o
   slam::SweepAssembler assembler({}, sensors::LidarMount{});
   std::vector<slam::SweepItem> items;
   const auto always = [](double) { return true; };
+  // HasNext() must announce exactly the items Next() then gives.
+  int announced_wrongly = 0;
   const auto drain = [&] {
-    while (auto item = assembler.Next(always)) items.push_back(std::move(*item));
+    while (true) {
+      const bool announced = assembler.HasNext(always);
+      std::optional<slam::SweepItem> item = assembler.Next(always);
+      announced_wrongly += announced != item.has_value();
+      if (!item) return;
+      items.push_back(std::move(*item));
+    }
   };
   // 4 s of a 1 Hz nod: encoder at 100 Hz, scans every 25 ms, interleaved as they arrive.
   int next_scan = 0;
@@ -82,6 +91,7 @@ TEST_CASE("the sweep assembler ends sweeps at reversals and gives each scan to o
     drain();
   }
   if (auto end = assembler.Finish()) items.push_back(std::move(*end));
+  CHECK(announced_wrongly == 0);
   std::vector<double> ends;
   int scans = 0;
   double open_t0 = -1.0;
