@@ -46,9 +46,11 @@ void Loam::Process() {
   // clock reads.
   while (assembler_.HasNext(covered)) {
     std::optional<SweepItem> item;
+    Features features;
     {
       const StageScope scope(observer_, SlamStage::kFeatures);
       item = assembler_.Next(covered);
+      if (item && item->line) features = ExtractFeatures(*item->line, config_.features);
     }
     if (!item) return;
     sweep_t0_s_ = item->t0_s;
@@ -57,16 +59,11 @@ void Loam::Process() {
       continue;
     }
     ++stats_.scans;
-    if (item->line) AddLine(item->scan, *item->line);
+    if (item->line) AddLine(item->scan, *item->line, features);
   }
 }
 
-void Loam::AddLine(const sensors::LidarScan& scan, const ScanLine& line) {
-  Features f;
-  {
-    const StageScope scope(observer_, SlamStage::kFeatures);
-    f = ExtractFeatures(line, config_.features);
-  }
+void Loam::AddLine(const sensors::LidarScan& scan, const ScanLine& line, const Features& f) {
   const int id = next_line_++;
   const auto add = [&](const std::vector<int>& indices, std::vector<FeaturePoint>* out) {
     for (int i : indices) out->push_back({line.points[i].p_body, line.points[i].t_s, id});

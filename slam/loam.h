@@ -119,7 +119,7 @@ class Loam {
 
  private:
   void Process();
-  void AddLine(const sensors::LidarScan& scan, const ScanLine& line);
+  void AddLine(const sensors::LidarScan& scan, const ScanLine& line, const Features& features);
   void RunOdometry(double t_s);
   void FinishSweep(double t1_s);
   void EndSweepPose(double t1_s, const Pose3& T_world_end);
