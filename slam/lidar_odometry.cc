@@ -141,11 +141,12 @@ Vector6d LidarOdometry::Estimate(const SweepFeatures& current, double t0_s, doub
   return x;
 }
 
-SweepFeatures Deskew(const SweepFeatures& sweep, const ImuSweep& imu, bool odometry_only) {
+SweepFeatures Deskew(const SweepFeatures& sweep, const ImuSweep& imu, DeskewFor user) {
   SweepFeatures out;
-  out.sharp = sweep.sharp;
-  out.flat = sweep.flat;
-  if (!odometry_only) {
+  if (user == DeskewFor::kOdometry) {
+    out.sharp = sweep.sharp;
+    out.flat = sweep.flat;
+  } else {
     out.less_sharp = sweep.less_sharp;
     out.less_flat = sweep.less_flat;
   }

@@ -109,8 +109,10 @@ class LidarOdometry {
 // The sweep's points with the IMU's deviation from constant velocity taken out, D(t) p, ready
 // for the linear de-skew T(s x); unchanged when the IMU is off. Done once per solve, not per
 // iteration.
-// With odometry_only, just the sharp and flat sets the odometry uses (the others come back empty).
-SweepFeatures Deskew(const SweepFeatures& sweep, const ImuSweep& imu, bool odometry_only = false);
+// Only the sets their user reads are done (the others come back empty): the odometry's sharp and
+// flat, or the mapping's less-sharp and less-flat.
+enum class DeskewFor { kOdometry, kMapping };
+SweepFeatures Deskew(const SweepFeatures& sweep, const ImuSweep& imu, DeskewFor user);
 
 // Each less-sharp and less-flat point (de-skewed by the IMU) moved to the body frame at t1_s, the
 // end of [t0_s, t1_s] whose motion is x: T(x)^-1 T(s x) p.

@@ -130,7 +130,7 @@ void Loam::RunOdometry(double t_s) {
   const ImuSweep imu = ImuFor(sweep_t0_s_, t_s);
   OdometryReport report;
   const Vector6d guess = Guess(t_s, imu);
-  Vector6d x = odometry_.Estimate(Deskew(sweep_, imu, /*odometry_only=*/true), sweep_t0_s_, t_s,
+  Vector6d x = odometry_.Estimate(Deskew(sweep_, imu, DeskewFor::kOdometry), sweep_t0_s_, t_s,
                                   guess, &report);
   ++stats_.odometry_runs;
   if (report.edge_matches + report.plane_matches < 10) {
@@ -184,7 +184,7 @@ MappingJob Loam::PrepareMapping(double t1_s, const ImuSweep& imu) const {
   job.T_world_start = T_world_sweep_start_;
   job.prior = Predict(t1_s, imu);
   job.guess = odometry_.has_reference() ? partial_ : job.prior.mean;
-  job.deskewed = Deskew(sweep_, imu);
+  job.deskewed = Deskew(sweep_, imu, DeskewFor::kMapping);
   job.imu = imu;
   return job;
 }

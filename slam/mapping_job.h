@@ -13,7 +13,7 @@ namespace nodlab::slam {
 
 struct MappingJob {
   // Given.
-  SweepFeatures deskewed;
+  SweepFeatures deskewed;  // the less-sharp and less-flat sets (DeskewFor::kMapping)
   double t0_s = 0.0, t1_s = 0.0;
   Pose3 T_world_start = Pose3::Identity();
   Vector6d guess = Vector6d::Zero();
