@@ -200,10 +200,13 @@ int RunScenario(const RunOptions& options) {
               st.max_tracking_error_m, st.landing_error_m);
   if (slam) {
     const slam::SlamStats& ss = slam->loam().stats();
-    std::printf("  SLAM: %d sweeps, %d degenerate or unmatched registrations (slam.json)\n",
-                ss.sweeps,
-                ss.odometry_degenerate + ss.odometry_unmatched + ss.mapping_degenerate +
-                    ss.mapping_unregistered);
+    std::printf(
+        "  SLAM: %d sweeps, %d degenerate or unmatched registrations, %d unconverged solves "
+        "(slam.json)\n",
+        ss.sweeps,
+        ss.odometry_degenerate + ss.odometry_unmatched + ss.mapping_degenerate +
+            ss.mapping_unregistered,
+        ss.odometry_unconverged + ss.mapping_unconverged);
   }
   PrintScore(scored, why_unscored);
   std::printf(

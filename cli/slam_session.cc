@@ -116,8 +116,10 @@ void SlamSession::Finish(const std::string& out_dir) {
                             {"odometry_runs", st.odometry_runs},
                             {"odometry_degenerate", st.odometry_degenerate},
                             {"odometry_unmatched", st.odometry_unmatched},
+                            {"odometry_unconverged", st.odometry_unconverged},
                             {"mapping_degenerate", st.mapping_degenerate},
                             {"mapping_unregistered", st.mapping_unregistered},
+                            {"mapping_unconverged", st.mapping_unconverged},
                             {"map_edge_points", loam_->mapping().edge_map().size()},
                             {"map_plane_points", loam_->mapping().plane_map().size()},
                             {"events", events}};

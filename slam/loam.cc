@@ -138,10 +138,16 @@ void Loam::RunOdometry(double t_s) {
     Log(t_s, Format("odometry: %.0f correspondences, motion prior kept",
                     report.plane_matches + report.edge_matches));
     x = guess;
-  } else if (report.lm.degenerate_directions > 0) {
-    ++stats_.odometry_degenerate;
-    Log(t_s, Format("odometry: %.0f degenerate directions kept at the guess",
-                    report.lm.degenerate_directions));
+  } else {
+    if (report.lm.degenerate_directions > 0) {
+      ++stats_.odometry_degenerate;
+      Log(t_s, Format("odometry: %.0f degenerate directions kept at the guess",
+                      report.lm.degenerate_directions));
+    }
+    if (!report.lm.converged) {
+      ++stats_.odometry_unconverged;
+      Log(t_s, Format("odometry: not converged, last step %.2g", report.lm.last_step));
+    }
   }
   partial_ = x;
   partial_t_s_ = t_s;
@@ -215,10 +221,16 @@ void Loam::TakeMapping(const MappingJob& job) {
     ++stats_.mapping_unregistered;
     Log(job.t1_s, Format("mapping: %.0f correspondences, odometry pose kept",
                          report.edge_matches + report.plane_matches));
-  } else if (report.lm.degenerate_directions > 0) {
-    ++stats_.mapping_degenerate;
-    Log(job.t1_s, Format("mapping: %.0f degenerate directions left to the odometry",
-                         report.lm.degenerate_directions));
+  } else if (report.registered) {
+    if (report.lm.degenerate_directions > 0) {
+      ++stats_.mapping_degenerate;
+      Log(job.t1_s, Format("mapping: %.0f degenerate directions left to the odometry",
+                           report.lm.degenerate_directions));
+    }
+    if (!report.lm.converged) {
+      ++stats_.mapping_unconverged;
+      Log(job.t1_s, Format("mapping: not converged, last step %.2g", report.lm.last_step));
+    }
   }
   // The next sweep starts where this one ended, in the body frame at t1.
   CarryVelocity(x, job.t1_s - job.t0_s, job.imu);

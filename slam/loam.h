@@ -84,10 +84,12 @@ struct SlamStats {
   int scans = 0;
   int sweeps = 0;
   int odometry_runs = 0;
-  int odometry_degenerate = 0;  // solved with a direction left to the prior
-  int odometry_unmatched = 0;   // too few correspondences: the prior was kept
+  int odometry_degenerate = 0;   // solved with a direction left to the prior
+  int odometry_unmatched = 0;    // too few correspondences: the prior was kept
+  int odometry_unconverged = 0;  // the solver was still moving when its iterations ran out
   int mapping_degenerate = 0;
   int mapping_unregistered = 0;  // too few correspondences: the odometry pose was kept
+  int mapping_unconverged = 0;
 };
 
 class Loam {

@@ -26,11 +26,18 @@ struct LmConfig {
   double degenerate_eigenvalue = 2e-3;
   // Converged once a step is smaller than this (norm of the parameter step).
   double converged_step = 1e-6;
+  // A run that reaches max_iterations still taking steps longer than this had not settled: it
+  // did not converge. The cut-off closes on a schedule, so runs end at their limit; what tells a
+  // settled one is how far its last step moved. 1 cm (or 10 mrad), a third of a feature's scatter:
+  // 5% of the room turn's odometry runs and 2% of its mappings end above it.
+  double unconverged_step = 0.01;
 };
 
 struct LmReport {
   int iterations = 0;
+  // Stopped by the step test or at a minimum, or its last step was under unconverged_step.
   bool converged = false;
+  double last_step = 0.0;  // norm of the last iteration's step, 0 when it was refused
   int degenerate_directions = 0;
   int inliers = 0;     // residuals with a non-zero weight at the end
   double rms_m = 0.0;  // weighted RMS residual at the end
@@ -146,8 +153,10 @@ Eigen::Matrix<double, N, 1> SolveRobustLm(int count, const ResidualFn& residual,
     evaluate(x + step, &trial_res, last ? nullptr : &trial_J);
     double there = prior_cost(x + step);
     for (int i = 0; i < count; ++i) there += robust_lm::Rho(trial_res[i], c);
+    r.last_step = 0.0;
     if (there <= here) {
       x += step;
+      r.last_step = step.norm();
       res.swap(trial_res);
       J.swap(trial_J);
       lambda = std::max(lambda / 10.0, 1e-9);
@@ -162,6 +171,7 @@ Eigen::Matrix<double, N, 1> SolveRobustLm(int count, const ResidualFn& residual,
       break;
     }
   }
+  if (!r.converged) r.converged = r.last_step < config.unconverged_step;
   const double c = robust_lm::CutOff(res, r.iterations, config, &scratch);
   double sum_w = 0.0, sum = 0.0;
   for (double e : res) {

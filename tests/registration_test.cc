@@ -128,6 +128,31 @@ TEST_CASE("Levenberg-Marquardt recovers a known 6-DoF motion between two sweeps"
   CHECK(report.degenerate_directions == 0);
 }
 
+TEST_CASE("an LM run stopped while its steps are still long is reported as not converged",
+          "[slam]") {
+  std::mt19937_64 rng(7);
+  const Vector6d truth = Motion(0.02, -0.03, 0.4, 0.5, -0.3, 0.1);
+  std::vector<Correspondence> cs;
+  for (const Sample& s : RoomSamples(400, &rng)) {
+    Correspondence c = s.c;
+    c.point = slam::MotionToPose(truth).inverse() * s.q;
+    cs.push_back(c);
+  }
+  slam::LmConfig cut_short;
+  cut_short.max_iterations = 2;
+  slam::LmReport report;
+  slam::SolveLm(cs, Vector6d::Zero(), cut_short, &report);
+  INFO("cut short: last step " << report.last_step);
+  CHECK(report.last_step > cut_short.unconverged_step);
+  CHECK_FALSE(report.converged);
+  // Given its iterations, the same run settles at the truth and says so.
+  const Vector6d x = slam::SolveLm(cs, Vector6d::Zero(), slam::LmConfig{}, &report);
+  INFO("full: last step " << report.last_step << ", iterations " << report.iterations);
+  CHECK((x - truth).norm() < 1e-3);
+  CHECK(report.last_step < slam::LmConfig{}.unconverged_step);
+  CHECK(report.converged);
+}
+
 TEST_CASE("per-point interpolation de-skews a sweep taken under constant motion", "[slam]") {
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> s01(0.0, 1.0);
