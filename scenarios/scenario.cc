@@ -91,6 +91,11 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
             "encoder latch-to-receipt latency the SLAM assumes [s]");
   c->Number("slam.start_sigma_m", &k.mapping.start_sigma_m, 1e-4, 10.0,
             "how far a sweep's start may move from the previous sweep's end [m]");
+  c->Number("slam.plane_line_ratio", &k.mapping.plane_line_ratio, 0.0, 1.0,
+            "a map plane whose neighbours lie on one line (middle eigenvalue under this "
+            "fraction of the largest) is fitted to more neighbours (0: off)");
+  c->Integer("slam.plane_wide_neighbours", &s->slam_plane_wide_neighbours, 5, 64,
+             "how many neighbours that wider look-up takes");
   c->Number("slam.motion_sigma_imu_m", &k.motion_sigma_imu_m, 1e-4, 10.0,
             "sigma of the IMU's predicted displacement over a sweep [m]");
   c->Integer("slam.scans_per_odometry", &s->slam_scans_per_odometry, 1, 1000,
@@ -260,6 +265,7 @@ std::string ScenarioKeyReference() {
 slam::SlamConfig ResolvedSlamConfig(const Scenario& scenario) {
   slam::SlamConfig c = scenario.slam;
   c.scans_per_odometry = static_cast<int>(scenario.slam_scans_per_odometry);
+  c.mapping.plane_wide_neighbours = static_cast<int>(scenario.slam_plane_wide_neighbours);
   c.imu.filter.sample_rate_hz = scenario.sensors.imu.rate_hz;
   const std::string& f = scenario.slam_accel_filter;
   c.imu.filter.kind = f == "none"    ? slam::AccelFilterKind::kNone

@@ -52,6 +52,8 @@ struct Scenario {
   // the IMU's).
   std::string slam_accel_filter = "highpass";
   uint64_t slam_scans_per_odometry = 10;
+  // The mapping's second look-up for one-line map planes (MappingConfig::plane_wide_neighbours).
+  uint64_t slam_plane_wide_neighbours = 15;
   slam::SlamConfig slam;
   OutputConfig output;
   GateConfig gate;

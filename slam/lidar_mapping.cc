@@ -43,27 +43,33 @@ LidarMapping::LidarMapping(const MappingConfig& config)
     throw std::invalid_argument("MappingConfig::neighbours must be within 3.." +
                                 std::to_string(LocalMap::kMaxK));
   }
+  if (config.plane_wide_neighbours < config.neighbours ||
+      config.plane_wide_neighbours > LocalMap::kMaxK) {
+    throw std::invalid_argument("MappingConfig::plane_wide_neighbours must be within neighbours.." +
+                                std::to_string(LocalMap::kMaxK));
+  }
   if (config.start_stride < 1) {
     throw std::invalid_argument("MappingConfig::start_stride must be at least 1");
   }
 }
 
-// The point's k nearest map neighbours, analysed, if they are all close enough.
+// The point's k nearest map neighbours within the distance bound, analysed, if there are at
+// least min_count of them.
 std::optional<LidarMapping::Nearby> LidarMapping::NeighboursOf(const LocalMap& map,
-                                                               const Eigen::Vector3d& p) const {
+                                                               const Eigen::Vector3d& p, int k,
+                                                               int min_count) const {
   Nearby n;
-  const int k = config_.neighbours;
   const double max = config_.max_neighbour_distance_m;
   n.count = map.Nearest(p, k, max, n.points.data(), n.squared_m2.data());
-  if (n.count < k) {
+  if (n.count < min_count) {
     return std::nullopt;
   }
   // The covariance of the neighbours: its eigen-analysis tells a line from a plane.
   n.centroid.setZero();
-  for (int i = 0; i < k; ++i) n.centroid += n.points[i];
-  n.centroid /= k;
+  for (int i = 0; i < n.count; ++i) n.centroid += n.points[i];
+  n.centroid /= n.count;
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (int i = 0; i < k; ++i) {
+  for (int i = 0; i < n.count; ++i) {
     const Eigen::Vector3d d = n.points[i] - n.centroid;
     cov += d * d.transpose();
   }
@@ -72,7 +78,7 @@ std::optional<LidarMapping::Nearby> LidarMapping::NeighboursOf(const LocalMap& m
   // plane's smallest, a line's largest); the seeds and gates moved no more than other rounding
   // changes move them.
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-  eig.computeDirect(cov / k);
+  eig.computeDirect(cov / n.count);
   n.eigenvalues = eig.eigenvalues();
   n.eigenvectors = eig.eigenvectors();
   return n;
@@ -80,7 +86,8 @@ std::optional<LidarMapping::Nearby> LidarMapping::NeighboursOf(const LocalMap& m
 
 // A line through the point's map neighbours, if they form one; c gets anchor and axis (world).
 bool LidarMapping::LineAt(const LocalMap& map, const Eigen::Vector3d& p, Correspondence* c) const {
-  const std::optional<Nearby> h = NeighboursOf(map, p);
+  const int k = config_.neighbours;
+  const std::optional<Nearby> h = NeighboursOf(map, p, k, k);
   if (!h || h->eigenvalues[2] < config_.edge_eigen_ratio * h->eigenvalues[1]) return false;
   c->kind = Correspondence::Kind::kLine;
   c->anchor = h->centroid;
@@ -88,9 +95,22 @@ bool LidarMapping::LineAt(const LocalMap& map, const Eigen::Vector3d& p, Corresp
   return true;
 }
 
+bool LidarMapping::OnOneLine(const Nearby& n) const {
+  return n.eigenvalues[1] < config_.plane_line_ratio * n.eigenvalues[2];
+}
+
 bool LidarMapping::PlaneAt(const LocalMap& map, const Eigen::Vector3d& p, Correspondence* c) const {
-  const std::optional<Nearby> h = NeighboursOf(map, p);
+  const int k = config_.neighbours;
+  std::optional<Nearby> h = NeighboursOf(map, p, k, k);
   if (!h) return false;
+  // Five points on one scan line fix the plane's normal only up to a turn about the line. When
+  // more neighbours reach the scan lines beside it, the plane is theirs; a true single line (a
+  // narrow strip of surface) keeps its five-point plane: refused outright, such planes cost
+  // gates/indoor_short its ATE budget.
+  if (OnOneLine(*h)) {
+    std::optional<Nearby> wide = NeighboursOf(map, p, config_.plane_wide_neighbours, k + 1);
+    if (wide && !OnOneLine(*wide)) h = wide;
+  }
   const Eigen::Vector3d normal = h->eigenvectors.col(0);
   for (int i = 0; i < h->count; ++i) {
     if (std::abs((h->points[i] - h->centroid).dot(normal)) > config_.plane_max_offset_m) {

@@ -36,6 +36,13 @@ struct MappingConfig {
   double edge_eigen_ratio = 3.0;
   // A plane needs every neighbour within this distance of the fitted plane [m].
   double plane_max_offset_m = 0.2;
+  // Neighbours nearly on one line (the middle eigenvalue under this fraction of the largest: one
+  // scan line of the map) leave a plane's normal free to turn about that line; along a corridor
+  // such ceiling planes, tilted 25-60 degrees, pulled the registration along the axis. Such a
+  // feature is looked up again with plane_wide_neighbours neighbours (same distance bound), and
+  // when those reach the scan lines beside it its plane is fitted to them. 0 turns this off.
+  double plane_line_ratio = 0.2;
+  int plane_wide_neighbours = 15;
   // The sweep's own features are thinned to one per voxel of these sizes before matching (LOAM
   // downsizes the current cloud too) [m].
   double sweep_edge_voxel_m = 0.1;
@@ -98,6 +105,11 @@ class LidarMapping {
                      const Pose3& T_world_start, const Vector6d& x0, const MotionPrior& prior,
                      MappingReport* report) const;
   void Insert(const ProjectedSweep& sweep, const Pose3& T_world_body);
+  // The plane the map gives a planar feature at p_world, as matching finds it (anchor and unit
+  // normal, world); false if there is none.
+  bool PlaneNear(const Eigen::Vector3d& p_world, Correspondence* c) const {
+    return PlaneAt(plane_local_, p_world, c);
+  }
   const VoxelMap& edge_map() const { return edge_map_; }
   const VoxelMap& plane_map() const { return plane_map_; }
 
@@ -125,7 +137,9 @@ class LidarMapping {
     Eigen::Vector3d eigenvalues;   // ascending
     Eigen::Matrix3d eigenvectors;  // columns, matching
   };
-  std::optional<Nearby> NeighboursOf(const LocalMap& map, const Eigen::Vector3d& p) const;
+  std::optional<Nearby> NeighboursOf(const LocalMap& map, const Eigen::Vector3d& p, int k,
+                                     int min_count) const;
+  bool OnOneLine(const Nearby& n) const;
   bool LineAt(const LocalMap& map, const Eigen::Vector3d& p, Correspondence* c) const;
   bool PlaneAt(const LocalMap& map, const Eigen::Vector3d& p, Correspondence* c) const;
 

@@ -10,6 +10,7 @@ add_executable(nodlab_tests
   registration_test.cc
   so3_test.cc
   lidar_odometry_test.cc
+  lidar_mapping_test.cc
   reversal_vibration_test.cc
   accel_filter_test.cc
   atomic_file_test.cc
