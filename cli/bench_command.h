@@ -13,7 +13,8 @@ int BenchSim(const std::string& scenario_path, bool json);
 int BenchRays(const std::string& scenario_path, double duration_s, bool json);
 
 // The SLAM core alone over the mission's recorded sensor stream: CPU per second of sensor data
-// by stage, real-time factor and peak memory.
-int BenchSlam(const std::string& scenario_path, bool json);
+// by stage, real-time factor and peak memory, of the fastest of `repeats` passes (and their
+// median), and whether every pass gave the same poses.
+int BenchSlam(const std::string& scenario_path, bool json, int repeats);
 
 }  // namespace nodlab::cli

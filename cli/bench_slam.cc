@@ -1,9 +1,11 @@
 // `nodlab bench slam`: the SLAM core's cost. The default mission's sensor stream is generated
 // once and kept in memory; then LOAM alone runs over it on one thread, timed by thread CPU time
 // per stage through the core's stage hook (the core itself reads no clock).
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -54,9 +56,51 @@ Recording Record(PreparedRun& run) {
   return rec;
 }
 
+// One pass of the core over the recording, timed.
+struct Pass {
+  double cpu_s = 0.0;
+  std::array<double, slam::kSlamStageCount> stage_s{};
+  int sweeps = 0;
+  size_t map_points = 0;
+  std::vector<slam::PoseEstimate> poses;
+};
+
+Pass TimePass(const Recording& rec, const slam::SlamConfig& config,
+              const sensors::LidarMount& mount) {
+  slam::Loam loam(config, mount, rec.start);
+  StageClock clock;
+  loam.set_stage_observer(&clock);
+  Pass pass;
+  const double cpu_start = ThreadCpuSeconds();
+  for (const sensors::SensorStreams& s : rec.per_step) {
+    for (const sensors::ImuSample& x : s.imu) loam.AddImu(x);
+    for (const sensors::ServoSample& x : s.servo) loam.AddServo(x);
+    for (const sensors::LidarScan& x : s.scans) loam.AddScan(x);
+    std::vector<slam::PoseEstimate> poses = loam.TakePoses();
+    pass.poses.insert(pass.poses.end(), poses.begin(), poses.end());
+  }
+  loam.Finish();
+  pass.cpu_s = ThreadCpuSeconds() - cpu_start;
+  for (int k = 0; k < slam::kSlamStageCount; ++k) {
+    pass.stage_s[k] = clock.total_s(static_cast<slam::SlamStage>(k));
+  }
+  pass.sweeps = loam.stats().sweeps;
+  pass.map_points = loam.mapping().edge_map().size() + loam.mapping().plane_map().size();
+  return pass;
+}
+
+bool SamePoses(const std::vector<slam::PoseEstimate>& a, const std::vector<slam::PoseEstimate>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (a[i].t_s != b[i].t_s || a[i].T_world_body.matrix() != b[i].T_world_body.matrix())
+      return false;
+  }
+  return true;
+}
+
 }  // namespace
 
-int BenchSlam(const std::string& scenario_path, bool json) {
+int BenchSlam(const std::string& scenario_path, bool json, int repeats) {
   PreparedRun run = PrepareRun(scenario_path, {});
   const Recording rec = Record(run);
   const sensors::LidarMount mount =
@@ -65,49 +109,57 @@ int BenchSlam(const std::string& scenario_path, bool json) {
   // One thread by definition: the lockstep mode, whatever the scenario asks for.
   slam::SlamConfig config = scenario::ResolvedSlamConfig(run.scenario);
   config.threaded_mapping = false;
-  slam::Loam loam(config, mount, rec.start);
-  StageClock clock;
-  loam.set_stage_observer(&clock);
-  const double cpu_start = ThreadCpuSeconds();
-  for (const sensors::SensorStreams& s : rec.per_step) {
-    for (const sensors::ImuSample& x : s.imu) loam.AddImu(x);
-    for (const sensors::ServoSample& x : s.servo) loam.AddServo(x);
-    for (const sensors::LidarScan& x : s.scans) loam.AddScan(x);
-    loam.TakePoses();
+  // On a shared machine one pass is one draw of its load: the fastest of several is the cost
+  // nearest the work itself, the median says how noisy the draws were.
+  std::vector<Pass> passes;
+  bool deterministic = true;
+  for (int i = 0; i < repeats; ++i) {
+    passes.push_back(TimePass(rec, config, mount));
+    deterministic = deterministic && SamePoses(passes.front().poses, passes.back().poses);
   }
-  loam.Finish();
-  const double cpu_s = ThreadCpuSeconds() - cpu_start;
+  std::vector<double> cpu_s;
+  for (const Pass& p : passes) cpu_s.push_back(p.cpu_s);
+  std::sort(cpu_s.begin(), cpu_s.end());
+  const Pass& best = *std::min_element(
+      passes.begin(), passes.end(), [](const Pass& a, const Pass& b) { return a.cpu_s < b.cpu_s; });
   const double peak_mb = PeakRssMb();
   const auto per_s = [&](double s) { return 1e3 * s / rec.sim_s; };
-  nlohmann::json j = {
-      {"scenario", run.scenario.file},
-      {"sensor_time_s", rec.sim_s},
-      {"cpu_s", cpu_s},
-      {"cpu_ms_per_sensor_s", per_s(cpu_s)},
-      {"realtime_factor", rec.sim_s / cpu_s},
-      {"features_ms_per_sensor_s", per_s(clock.total_s(slam::SlamStage::kFeatures))},
-      {"odometry_ms_per_sensor_s", per_s(clock.total_s(slam::SlamStage::kOdometry))},
-      {"mapping_ms_per_sensor_s", per_s(clock.total_s(slam::SlamStage::kMapping))},
-      {"peak_rss_mb", peak_mb},
-      {"rss_before_slam_mb", rss_before_mb},
-      {"sweeps", loam.stats().sweeps},
-      {"map_points", loam.mapping().edge_map().size() + loam.mapping().plane_map().size()}};
+  const auto stage = [&](slam::SlamStage k) { return per_s(best.stage_s[static_cast<int>(k)]); };
+  nlohmann::json j = {{"scenario", run.scenario.file},
+                      {"sensor_time_s", rec.sim_s},
+                      {"repeats", repeats},
+                      {"cpu_s", best.cpu_s},
+                      {"cpu_ms_per_sensor_s", per_s(best.cpu_s)},
+                      {"cpu_ms_per_sensor_s_median", per_s(cpu_s[cpu_s.size() / 2])},
+                      {"realtime_factor", rec.sim_s / best.cpu_s},
+                      {"features_ms_per_sensor_s", stage(slam::SlamStage::kFeatures)},
+                      {"odometry_ms_per_sensor_s", stage(slam::SlamStage::kOdometry)},
+                      {"mapping_ms_per_sensor_s", stage(slam::SlamStage::kMapping)},
+                      {"peak_rss_mb", peak_mb},
+                      {"rss_before_slam_mb", rss_before_mb},
+                      {"passes_identical", deterministic},
+                      {"sweeps", best.sweeps},
+                      {"map_points", best.map_points}};
   if (json) {
     std::printf("%s\n", j.dump().c_str());
     return kExitOk;
   }
   std::printf(
-      "nodlab bench slam: LOAM + IMU compensator on %s, %.1f s of sensor data, one thread\n",
-      run.scenario.file.c_str(), rec.sim_s);
-  std::printf("  %-40s %10.2f\n", "CPU per sensor second [ms]", per_s(cpu_s));
+      "nodlab bench slam: LOAM + IMU compensator on %s, %.1f s of sensor data, one thread, "
+      "fastest of %d\n",
+      run.scenario.file.c_str(), rec.sim_s, repeats);
+  std::printf("  %-40s %10.2f\n", "CPU per sensor second [ms]", per_s(best.cpu_s));
+  std::printf("  %-40s %10.2f\n", "  median of the passes",
+              j["cpu_ms_per_sensor_s_median"].get<double>());
   std::printf("  %-40s %10.2f\n", "  features (assembly, eq. 1)",
               j["features_ms_per_sensor_s"].get<double>());
   std::printf("  %-40s %10.2f\n", "  odometry", j["odometry_ms_per_sensor_s"].get<double>());
   std::printf("  %-40s %10.2f\n", "  mapping", j["mapping_ms_per_sensor_s"].get<double>());
-  std::printf("  %-40s %10.1f\n", "real-time factor", rec.sim_s / cpu_s);
+  std::printf("  %-40s %10.1f\n", "real-time factor", rec.sim_s / best.cpu_s);
   std::printf("  %-40s %10.1f\n", "peak RSS of the process [MB]", peak_mb);
   std::printf("  %-40s %10.1f\n", "  of which before SLAM (sim, stream) [MB]", rss_before_mb);
-  std::printf("  %-40s %10zu\n", "map points", j["map_points"].get<size_t>());
+  std::printf("  %-40s %10zu\n", "map points", best.map_points);
+  std::printf("  %-40s %10s\n", "passes gave identical poses", deterministic ? "yes" : "NO");
   return kExitOk;
 }
 

@@ -46,6 +46,7 @@ struct BenchOptions {
   std::string scenario;
   bool json = false;
   double duration_s = 30.0;
+  int repeats = 1;
 };
 
 void AddBench(CLI::App& app, BenchOptions& options, int& result) {
@@ -64,7 +65,7 @@ void AddBench(CLI::App& app, BenchOptions& options, int& result) {
   rays->add_option("--scenario", options.scenario,
                    "scenario to fly (default: scenarios/indoor_loop.yaml)");
   rays->add_option("--duration", options.duration_s, "seconds of the mission to scan (default 30)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(0.001, 1e6));
   rays->add_flag("--json", options.json, "print one JSON object (key rays_per_s)");
   CLI::App* slam = bench->add_subcommand(
       "slam", "SLAM core CPU per second of sensor data, by stage, and peak memory, one thread");
@@ -73,7 +74,12 @@ void AddBench(CLI::App& app, BenchOptions& options, int& result) {
       "scenario whose sensor stream is recorded (default: scenarios/indoor_loop.yaml)");
   slam->add_flag("--json", options.json,
                  "print one JSON object (cpu_ms_per_sensor_s, realtime_factor, peak_rss_mb)");
-  slam->callback([&] { result = nodlab::cli::BenchSlam(options.scenario, options.json); });
+  slam->add_option("--repeat", options.repeats,
+                   "passes over the recorded stream; the fastest is reported, with the median "
+                   "(default 1)")
+      ->check(CLI::Range(1, 1000));
+  slam->callback(
+      [&] { result = nodlab::cli::BenchSlam(options.scenario, options.json, options.repeats); });
   rays->callback(
       [&] { result = nodlab::cli::BenchRays(options.scenario, options.duration_s, options.json); });
 }
@@ -149,7 +155,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // Help asked for is a success; any other parse error is bad input, in one line.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::fprintf(stderr, "nodlab: %s (see --help)\n", e.what());
+    return kExitBadInput;
   } catch (const nodlab::cli::InputError& e) {
     std::fprintf(stderr, "nodlab: %s\n", e.what());
     return kExitBadInput;

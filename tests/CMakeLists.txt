@@ -32,6 +32,7 @@ add_executable(nodlab_tests
   map_accuracy_test.cc
   point_cloud_file_test.cc
   rotor_mixer_test.cc
+  bench_cli_test.cc
   run_cli_test.cc
   scan_cli_test.cc
   scan_timing_test.cc
