@@ -20,10 +20,16 @@
 namespace nodlab::cli {
 namespace {
 
+// Times odometry and mapping; the features stage is what the pass's total leaves. It opens once
+// per scan, and each clock read is a system call (about 3 us on this project's CI machine):
+// timing it would be a tenth of its own figure.
 class StageClock : public slam::StageObserver {
  public:
-  void Begin(slam::SlamStage stage) override { start_[Index(stage)] = ThreadCpuSeconds(); }
+  void Begin(slam::SlamStage stage) override {
+    if (stage != slam::SlamStage::kFeatures) start_[Index(stage)] = ThreadCpuSeconds();
+  }
   void End(slam::SlamStage stage) override {
+    if (stage == slam::SlamStage::kFeatures) return;
     total_s_[Index(stage)] += ThreadCpuSeconds() - start_[Index(stage)];
   }
   double total_s(slam::SlamStage stage) const { return total_s_[Index(stage)]; }
@@ -83,6 +89,11 @@ Pass TimePass(const Recording& rec, const slam::SlamConfig& config,
   pass.cpu_s = ThreadCpuSeconds() - cpu_start;
   for (int k = 0; k < slam::kSlamStageCount; ++k) {
     pass.stage_s[k] = clock.total_s(static_cast<slam::SlamStage>(k));
+  }
+  const auto features = static_cast<int>(slam::SlamStage::kFeatures);
+  pass.stage_s[features] = pass.cpu_s;
+  for (int k = 0; k < slam::kSlamStageCount; ++k) {
+    if (k != features) pass.stage_s[features] -= pass.stage_s[k];
   }
   pass.sweeps = loam.stats().sweeps;
   pass.map_points = loam.mapping().edge_map().size() + loam.mapping().plane_map().size();
@@ -151,7 +162,7 @@ int BenchSlam(const std::string& scenario_path, bool json, int repeats) {
   std::printf("  %-40s %10.2f\n", "CPU per sensor second [ms]", per_s(best.cpu_s));
   std::printf("  %-40s %10.2f\n", "  median of the passes",
               j["cpu_ms_per_sensor_s_median"].get<double>());
-  std::printf("  %-40s %10.2f\n", "  features (assembly, eq. 1)",
+  std::printf("  %-40s %10.2f\n", "  features and the rest (assembly, eq. 1)",
               j["features_ms_per_sensor_s"].get<double>());
   std::printf("  %-40s %10.2f\n", "  odometry", j["odometry_ms_per_sensor_s"].get<double>());
   std::printf("  %-40s %10.2f\n", "  mapping", j["mapping_ms_per_sensor_s"].get<double>());

@@ -25,11 +25,13 @@ TEST_CASE("bench slam reports the fastest of its passes, their median, and that 
   CHECK(fastest > 0.0);
   CHECK(fastest <= j["cpu_ms_per_sensor_s_median"].get<double>());
   CHECK(j["realtime_factor"].get<double>() == Approx(1e3 / fastest).epsilon(1e-9));
-  // The stages are parts of the fastest pass.
-  const double stages = j["features_ms_per_sensor_s"].get<double>() +
-                        j["odometry_ms_per_sensor_s"].get<double>() +
-                        j["mapping_ms_per_sensor_s"].get<double>();
-  CHECK(stages <= fastest);
+  // The stages divide the fastest pass: odometry and mapping timed, the features the rest.
+  const double odometry = j["odometry_ms_per_sensor_s"], mapping = j["mapping_ms_per_sensor_s"];
+  CHECK(odometry > 0.0);
+  CHECK(mapping > 0.0);
+  CHECK(j["features_ms_per_sensor_s"].get<double>() > 0.0);
+  CHECK(j["features_ms_per_sensor_s"].get<double>() + odometry + mapping ==
+        Approx(fastest).epsilon(1e-9));
   CHECK(j["sweeps"].get<int>() > 10);
 }
 
