@@ -1,9 +1,10 @@
 #include "slam/lidar_mapping.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
-#include <unordered_set>
+#include <utility>
 
 #include <Eigen/Eigenvalues>
 
@@ -11,16 +12,25 @@ namespace nodlab::slam {
 namespace {
 
 // One point per voxel of the body frame, the first in time: LOAM's voxel filter on the current
-// sweep, deterministic.
+// sweep, deterministic. By sorting (voxel, index) pairs rather than a hash set, which allocated
+// a node per point.
 std::vector<FeaturePoint> Thin(const std::vector<FeaturePoint>& points, double voxel_m) {
-  std::unordered_set<uint64_t> seen;
-  std::vector<FeaturePoint> kept;
-  for (const FeaturePoint& f : points) {
-    const Eigen::Array3d cell = (f.p_body.array() / voxel_m).floor();
+  std::vector<std::pair<uint64_t, uint32_t>> keyed(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Array3d cell = (points[i].p_body.array() / voxel_m).floor();
     const uint64_t key = (static_cast<uint64_t>(static_cast<int64_t>(cell.x()) & 0x1FFFFF) << 42) |
                          (static_cast<uint64_t>(static_cast<int64_t>(cell.y()) & 0x1FFFFF) << 21) |
                          static_cast<uint64_t>(static_cast<int64_t>(cell.z()) & 0x1FFFFF);
-    if (seen.insert(key).second) kept.push_back(f);
+    keyed[i] = {key, static_cast<uint32_t>(i)};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<char> first(points.size(), 0);
+  for (size_t j = 0; j < keyed.size(); ++j) {
+    if (j == 0 || keyed[j].first != keyed[j - 1].first) first[keyed[j].second] = 1;
+  }
+  std::vector<FeaturePoint> kept;
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (first[i]) kept.push_back(points[i]);
   }
   return kept;
 }
