@@ -1,6 +1,6 @@
 // `nodlab bench slam`: the SLAM core's cost. The default mission's sensor stream is generated
 // once and kept in memory; then LOAM alone runs over it on one thread, timed by thread CPU time
-// per stage through the core's stage hook (the core itself reads no clock).
+// through the core's stage hook (the core itself reads no clock).
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -21,8 +21,8 @@ namespace nodlab::cli {
 namespace {
 
 // Times odometry and mapping; the features stage is what the pass's total leaves. It opens once
-// per scan, and each clock read is a system call (about 3 us on this project's CI machine):
-// timing it would be a tenth of its own figure.
+// per scan, and each clock read is a system call (about 3 us on the virtual machine it was
+// measured on): timing it would be a tenth of its own figure.
 class StageClock : public slam::StageObserver {
  public:
   void Begin(slam::SlamStage stage) override {
@@ -127,6 +127,7 @@ int BenchSlam(const std::string& scenario_path, bool json, int repeats) {
   for (int i = 0; i < repeats; ++i) {
     passes.push_back(TimePass(rec, config, mount));
     deterministic = deterministic && SamePoses(passes.front().poses, passes.back().poses);
+    if (i > 0) passes.back().poses.clear();  // compared: only the first pass's are kept
   }
   std::vector<double> cpu_s;
   for (const Pass& p : passes) cpu_s.push_back(p.cpu_s);
