@@ -2,7 +2,10 @@
 // reversals ring into the frame. The paper (sec. IV) runs a real-time high-pass filter on the
 // 150 Hz Pixhawk accelerations to remove the ~1 Hz noise at the nod rate before they de-skew the
 // LiDAR sweep; a notch cascade at the nod rate and its harmonics is offered beside it because it
-// keeps the vehicle's own low-frequency accelerations (and gravity) that a high-pass throws away.
+// keeps the vehicle's own low-frequency accelerations that a high-pass throws away. The
+// compensator feeds them the world-frame linear acceleration, gravity already removed through the
+// attitude: filtered in the rotating body frame, the gravity a tilt moves between the axes would
+// pass as acceleration.
 //
 // Both are cascades of biquads (Direct Form II transposed: two state values per stage and axis,
 // well conditioned for the low cut-off to sample-rate ratios used here) with coefficients from
@@ -18,9 +21,9 @@
 namespace nodlab::slam {
 
 enum class AccelFilterKind {
-  kNone,      // pass-through: output = input, gravity included
-  kHighPass,  // 2nd-order Butterworth high-pass: removes DC, so the output is gravity-free
-  kNotch,     // notch cascade: DC gain 1, so gravity (and slow manoeuvres) stay in the output
+  kNone,      // pass-through: output = input
+  kHighPass,  // 2nd-order Butterworth high-pass: removes DC (a bias, a tilt error's gravity)
+  kNotch,     // notch cascade: DC gain 1, so slow manoeuvres stay in the output
 };
 
 // Fixed design of the filter; only the fields of the selected kind are validated and used.
@@ -33,7 +36,7 @@ struct AccelFilterConfig {
   // The paper gives no cut-off, only that the ~1 Hz noise at the nod rate goes; 2 Hz is our
   // choice: one octave above the nod rate, where a 2nd-order slope attenuates 1 Hz to ~0.24
   // (-12 dB) while the faster accelerations that de-skew a sweep pass. Everything slower than
-  // the cut-off is lost too, gravity first.
+  // the cut-off is lost too.
   double highpass_cutoff_hz = 2.0;
   // Notch: centre frequency [Hz] of the first notch, the nod (sweep) rate, in (0, Nyquist).
   double notch_frequency_hz = 1.0;
@@ -54,8 +57,8 @@ class AccelFilter {
   // frequency <= 0 or >= Nyquist, Q <= 0, harmonics < 1, or a harmonic at or above Nyquist.
   explicit AccelFilter(const AccelFilterConfig& config);
 
-  // Filters the next sample [m/s^2]. With kHighPass the output converges to gravity-free
-  // acceleration; with kNone and kNotch gravity passes through unchanged.
+  // Filters the next sample [m/s^2]. With kHighPass a constant input decays to zero; with kNone
+  // and kNotch it passes through unchanged.
   Eigen::Vector3d Filter(const Eigen::Vector3d& accel_mps2);
 
   // Clears the delay line, e.g. after a gap in the stream, so old samples do not ring on.

@@ -67,8 +67,9 @@ ImuCompensator::ImuCompensator(const ImuCompensatorConfig& config)
 void ImuCompensator::Add(const sensors::ImuSample& sample) {
   const double t = sample.t_s + config_.time_offset_s;
   if (!samples_.empty() && t <= samples_.back().t_s) return;
-  samples_.push_back(
-      {t, sample.q_world_body, filter_.Filter(sample.accel_mps2), sample.accel_mps2});
+  const Eigen::Vector3d linear_world =
+      sample.q_world_body * sample.accel_mps2 + Eigen::Vector3d(0, 0, -config_.gravity_mps2);
+  samples_.push_back({t, sample.q_world_body, filter_.Filter(linear_world), sample.accel_mps2});
 }
 
 bool ImuSpanCovers(double first_s, double last_s, size_t count, double hold_before_first_s,
@@ -104,7 +105,6 @@ ImuSweep ImuCompensator::Sweep(double t0_s, double t1_s) const {
   times.push_back(t1_s);
   const Sample first = At(t0_s);
   const Eigen::Quaterniond q0_inv = first.q_world_body.conjugate();
-  const bool gravity_in = config_.filter.kind != AccelFilterKind::kHighPass;
   const Eigen::Vector3d g0 = q0_inv * Eigen::Vector3d(0, 0, -config_.gravity_mps2);
   std::vector<Pose3> motion;
   Eigen::Vector3d v = Eigen::Vector3d::Zero(), p = Eigen::Vector3d::Zero();
@@ -114,7 +114,7 @@ ImuSweep ImuCompensator::Sweep(double t0_s, double t1_s) const {
   for (size_t k = 0; k < times.size(); ++k) {
     const Sample s = At(times[k]);
     const Eigen::Quaterniond q_rel = q0_inv * s.q_world_body;
-    Eigen::Vector3d a = q_rel * s.accel_mps2 + (gravity_in ? g0 : Eigen::Vector3d::Zero());
+    Eigen::Vector3d a = q0_inv * s.accel_mps2;
     const Eigen::Vector3d raw = q_rel * s.raw_accel_mps2 + g0;
     if (k > 0) {
       const double dt = times[k] - times[k - 1];

@@ -2,8 +2,9 @@
 // between the constant-velocity poses that LOAM's linear interpolation assumes.
 //  (i)   orientation: the IMU's attitude de-skews rotation point by point;
 //  (ii)  acceleration: twice-integrated acceleration removes translational distortion;
-//  (iii) the accelerometer is filtered first against the servo-reversal vibration (a high-pass
-//        as in the paper, a notch at the sweep frequency, or nothing).
+//  (iii) the acceleration is filtered first against the servo-reversal vibration (a high-pass
+//        as in the paper, a notch at the sweep frequency, or nothing), in the world frame after
+//        gravity is removed through the attitude, so that a tilt's gravity is not filtered.
 // Each part is switchable for ablation. The compensator gives, for a sweep [t0, t1], the
 // deviation D(t) = L(s)^-1 M(t) of the IMU motion M(t) (body at t -> body at t0) from its own
 // linear interpolation L(s), s = (t - t0) / (t1 - t0); the odometry then de-skews a point seen
@@ -27,7 +28,7 @@ struct ImuCompensatorConfig {
   AccelFilterConfig filter;  // (iii): kind none, high-pass (default, the paper's) or notch
   // Added to IMU timestamps to put them on the LiDAR's clock [s].
   double time_offset_s = 0.0;
-  // Gravity in the world frame, removed when the filter leaves it in (none, notch) [m/s^2].
+  // Gravity in the world frame, removed from the acceleration before it is filtered [m/s^2].
   double gravity_mps2 = 9.81;
   // Before its first sample the IMU is held at that sample for this long, so the first sweep,
   // which starts with the data while the first 150 Hz interval is still being measured, is
@@ -99,7 +100,7 @@ class ImuCompensator {
   struct Sample {
     double t_s;
     Eigen::Quaterniond q_world_body;
-    Eigen::Vector3d accel_mps2;  // filtered specific force, body frame
+    Eigen::Vector3d accel_mps2;  // filtered linear acceleration, world frame, gravity removed
     Eigen::Vector3d raw_accel_mps2;
   };
   Sample At(double t_s) const;

@@ -1,6 +1,6 @@
 // The IMU compensator against motions with known answers: a constant turn has no deviation from
 // LOAM's linear interpolation, a constant acceleration deviates by the parabola's sag, gravity is
-// removed through the attitude when the filter keeps it, and each part switches off.
+// removed through the attitude before any filter, and each part switches off.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -67,7 +67,7 @@ TEST_CASE("a constant acceleration deviates by the parabola's sag", "[slam]") {
   CHECK(std::abs(sweep.displacement_m.z()) < 1e-9);
 }
 
-TEST_CASE("the high-pass removes gravity, and each part switches off", "[slam]") {
+TEST_CASE("no gravity is left through the high-pass, and each part switches off", "[slam]") {
   slam::ImuCompensatorConfig config;  // high-pass by default
   const slam::ImuCompensator c = Feed(config, 0.5, 0.0, 20.0);
   const slam::ImuSweep sweep = c.Sweep(15.0, 16.0);
@@ -79,6 +79,35 @@ TEST_CASE("the high-pass removes gravity, and each part switches off", "[slam]")
   slam::ImuCompensatorConfig none = Unfiltered();
   none.orientation = none.acceleration = false;
   CHECK(!Feed(none, 1.0, 1.0, 3.0).Sweep(1.0, 2.0).active());
+}
+
+// A hovering body rocking in roll, 10 deg at 0.5 Hz, and not moving: its accelerometer sees
+// gravity swing by 1.7 m/s^2 across the body axes. Filtered in the body frame, that swing is
+// 0.5 Hz "acceleration" a 2 Hz high-pass lets through a sixteenth of; filtered after gravity
+// has been removed in the world frame, nothing is left to pass.
+TEST_CASE("a rocking body that does not move gets no translation from any filter", "[slam]") {
+  for (const slam::AccelFilterKind kind :
+       {slam::AccelFilterKind::kHighPass, slam::AccelFilterKind::kNotch,
+        slam::AccelFilterKind::kNone}) {
+    slam::ImuCompensatorConfig config;
+    config.filter.kind = kind;
+    slam::ImuCompensator c(config);
+    const double amplitude_rad = 10.0 * M_PI / 180.0, w = 2.0 * M_PI * 0.5;
+    for (int k = 0; k <= 20 * 150; ++k) {
+      sensors::ImuSample s;
+      s.t_s = k / 150.0;
+      const double roll = amplitude_rad * std::sin(w * s.t_s);
+      s.q_world_body = Eigen::AngleAxisd(roll, Vector3d::UnitX());
+      s.accel_mps2 = s.q_world_body.conjugate() * Vector3d(0, 0, 9.81);
+      s.gyro_radps = Vector3d(amplitude_rad * w * std::cos(w * s.t_s), 0, 0);
+      c.Add(s);
+    }
+    const slam::ImuSweep sweep = c.Sweep(15.0, 16.0);
+    for (double t : {15.25, 15.5, 15.75}) {
+      CAPTURE(static_cast<int>(kind), t);
+      CHECK(sweep.DeviationAt(t).translation().norm() < 1e-4);
+    }
+  }
 }
 
 TEST_CASE("the sweep residual's 12 Jacobian columns match finite differences", "[slam]") {
