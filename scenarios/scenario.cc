@@ -82,8 +82,8 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
             "compensator part (iii): accelerometer filter against the reversal vibration");
   c->Number("slam.highpass_cutoff_hz", &k.imu.filter.highpass_cutoff_hz, 0.05, 70.0,
             "cut-off of the 2nd-order Butterworth high-pass [Hz]");
-  c->Number("slam.notch_hz", &k.imu.filter.notch_frequency_hz, 0.05, 70.0,
-            "notch frequency, normally the sweep rate [Hz]");
+  c->Number("slam.notch_hz", &s->slam_notch_hz, 0.0, 70.0,
+            "notch frequency [Hz]; 0 puts it at servo.sweep_rate_hz, where the reversals repeat");
   c->Number("slam.notch_q", &k.imu.filter.notch_q, 0.1, 100.0, "quality factor of the notch");
   c->Number("slam.imu_time_offset_s", &k.imu.time_offset_s, -1.0, 1.0,
             "added to IMU timestamps to put them on the LiDAR's clock [s]");
@@ -267,6 +267,8 @@ slam::SlamConfig ResolvedSlamConfig(const Scenario& scenario) {
   c.scans_per_odometry = static_cast<int>(scenario.slam_scans_per_odometry);
   c.mapping.plane_wide_neighbours = static_cast<int>(scenario.slam_plane_wide_neighbours);
   c.imu.filter.sample_rate_hz = scenario.sensors.imu.rate_hz;
+  c.imu.filter.notch_frequency_hz =
+      scenario.slam_notch_hz > 0.0 ? scenario.slam_notch_hz : scenario.flight.nod.sweep_rate_hz;
   const std::string& f = scenario.slam_accel_filter;
   c.imu.filter.kind = f == "none"    ? slam::AccelFilterKind::kNone
                       : f == "notch" ? slam::AccelFilterKind::kNotch

@@ -51,6 +51,8 @@ struct Scenario {
   // "none", "highpass" or "notch": the compensator's accelerometer filter (its sample rate is
   // the IMU's).
   std::string slam_accel_filter = "highpass";
+  // The notch's frequency [Hz]; 0 puts it at the servo's sweep rate, where the reversals repeat.
+  double slam_notch_hz = 0.0;
   uint64_t slam_scans_per_odometry = 10;
   // The mapping's second look-up for one-line map planes (MappingConfig::plane_wide_neighbours).
   uint64_t slam_plane_wide_neighbours = 15;

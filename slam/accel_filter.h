@@ -28,6 +28,9 @@ enum class AccelFilterKind {
 
 // Fixed design of the filter; only the fields of the selected kind are validated and used.
 struct AccelFilterConfig {
+  // The paper's high-pass. In the simulator the notch (or no filter) halves the trajectory
+  // error but doubles the held-out floors' map error; slam/README.md, "The accelerometer
+  // filter", has the figures and why the default has not moved.
   AccelFilterKind kind = AccelFilterKind::kHighPass;
   // Rate of the accelerometer samples [Hz]; the filter assumes they are evenly spaced at it.
   // 150 Hz is the paper's Pixhawk rate.

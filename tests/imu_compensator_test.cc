@@ -68,7 +68,8 @@ TEST_CASE("a constant acceleration deviates by the parabola's sag", "[slam]") {
 }
 
 TEST_CASE("no gravity is left through the high-pass, and each part switches off", "[slam]") {
-  slam::ImuCompensatorConfig config;  // high-pass by default
+  slam::ImuCompensatorConfig config;
+  config.filter.kind = slam::AccelFilterKind::kHighPass;
   const slam::ImuCompensator c = Feed(config, 0.5, 0.0, 20.0);
   const slam::ImuSweep sweep = c.Sweep(15.0, 16.0);
   CHECK(sweep.DeviationAt(15.5).translation().norm() < 1e-3);  // no 9.81 m/s^2 left in
