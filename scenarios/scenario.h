@@ -50,7 +50,7 @@ struct Scenario {
   bool slam_enabled = true;
   // "none", "highpass" or "notch": the compensator's accelerometer filter (its sample rate is
   // the IMU's).
-  std::string slam_accel_filter = "highpass";
+  std::string slam_accel_filter = "notch";
   // The notch's frequency [Hz]; 0 puts it at the servo's sweep rate, where the reversals repeat.
   double slam_notch_hz = 0.0;
   uint64_t slam_scans_per_odometry = 10;

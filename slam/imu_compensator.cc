@@ -27,6 +27,8 @@ ImuSweep::ImuSweep(double t0_s, double t1_s, std::vector<double> t_s, std::vecto
   }
   end_ = MotionAt(t1_s);
   end_motion_ = PoseToMotion(end_);
+  deviation_.reserve(t_s_.size());
+  for (double t : t_s_) deviation_.push_back(ExactDeviationAt(t));
 }
 
 Pose3 ImuSweep::MotionAt(double t_s) const {
@@ -55,10 +57,22 @@ Eigen::Quaterniond ImuSweep::Slerp(size_t k, double w) const {
   return Eigen::Quaterniond(scale0 * rotation_[k].coeffs() + scale1 * rotation_[k + 1].coeffs());
 }
 
-Pose3 ImuSweep::DeviationAt(double t_s) const {
-  if (t_s_.empty()) return Pose3::Identity();
+Pose3 ImuSweep::ExactDeviationAt(double t_s) const {
   const double s = (t_s - t0_s_) / (t1_s_ - t0_s_);
   return MotionToPose(end_motion_, s).inverse() * MotionAt(t_s);
+}
+
+// Between two IMU samples the deviation changes by the difference of two nearly equal motions
+// over 6.7 ms, so interpolating its matrix entries moves a point 30 m away by micrometres
+// (tests/imu_compensator_test.cc), against a slerp, an exponential and a product per point.
+Pose3 ImuSweep::DeviationAt(double t_s) const {
+  if (t_s_.empty()) return Pose3::Identity();
+  if (t_s <= t_s_.front() || t_s >= t_s_.back()) return ExactDeviationAt(t_s);
+  const size_t k = std::upper_bound(t_s_.begin(), t_s_.end(), t_s) - t_s_.begin();
+  const double w = (t_s - t_s_[k - 1]) / (t_s_[k] - t_s_[k - 1]);
+  Pose3 D = Pose3::Identity();
+  D.affine() = (1.0 - w) * deviation_[k - 1].affine() + w * deviation_[k].affine();
+  return D;
 }
 
 ImuCompensator::ImuCompensator(const ImuCompensatorConfig& config)

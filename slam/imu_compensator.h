@@ -25,7 +25,7 @@ namespace nodlab::slam {
 struct ImuCompensatorConfig {
   bool orientation = true;   // (i)
   bool acceleration = true;  // (ii)
-  AccelFilterConfig filter;  // (iii): kind none, high-pass (default, the paper's) or notch
+  AccelFilterConfig filter;  // (iii): kind none, high-pass (the paper's) or notch (default)
   // Added to IMU timestamps to put them on the LiDAR's clock [s].
   double time_offset_s = 0.0;
   // Gravity in the world frame, removed from the acceleration before it is filtered [m/s^2].
@@ -46,8 +46,11 @@ class ImuSweep {
 
   // The body's motion from t0 to t: maps body-at-t coordinates to body-at-t0 coordinates.
   Pose3 MotionAt(double t_s) const;
-  // D(t), the deviation from linear interpolation of the sweep's own end-to-end motion.
+  // D(t), the deviation from linear interpolation of the sweep's own end-to-end motion,
+  // interpolated between its values at the IMU's samples (per point, it is the de-skew's cost).
   Pose3 DeviationAt(double t_s) const;
+  // D(t) computed from the motion and the interpolation at t itself.
+  Pose3 ExactDeviationAt(double t_s) const;
   // The IMU's end-to-end motion, a prior for the odometry.
   const Pose3& end_motion() const { return end_; }
   // From unfiltered, gravity-compensated acceleration with zero velocity at t0, in the body frame
@@ -70,6 +73,7 @@ class ImuSweep {
     bool opposite = false;  // ends on opposite hemispheres: the second is negated
   };
   std::vector<SlerpTerms> slerp_;
+  std::vector<Pose3> deviation_;  // ExactDeviationAt(t_s_[k])
   Eigen::Quaterniond Slerp(size_t k, double w) const;
   Pose3 end_ = Pose3::Identity();
   Eigen::Matrix<double, 6, 1> end_motion_ = Eigen::Matrix<double, 6, 1>::Zero();  // of end_

@@ -50,18 +50,18 @@ TEST_CASE("set overrides change any key by its dotted path, in YAML syntax") {
                     Contains("expected KEY=VALUE"));
 }
 
-TEST_CASE("the paper's high-pass by default; a chosen notch sits at the sweep rate unless set") {
+TEST_CASE("the accelerometer notch sits at the servo's sweep rate unless a frequency is set") {
   test::TempDir dir;
   const std::string path = WriteScenario(dir, "servo:\n  sweep_rate_hz: 0.8\n");
-  const slam::SlamConfig paper = scenario::ResolvedSlamConfig(scenario::LoadScenario(path, {}));
-  CHECK(paper.imu.filter.kind == slam::AccelFilterKind::kHighPass);
-  const slam::SlamConfig followed =
-      scenario::ResolvedSlamConfig(scenario::LoadScenario(path, {"slam.accel_filter=notch"}));
+  const slam::SlamConfig followed = scenario::ResolvedSlamConfig(scenario::LoadScenario(path, {}));
   CHECK(followed.imu.filter.kind == slam::AccelFilterKind::kNotch);
   CHECK(followed.imu.filter.notch_frequency_hz == 0.8);
-  const slam::SlamConfig set = scenario::ResolvedSlamConfig(
-      scenario::LoadScenario(path, {"slam.accel_filter=notch", "slam.notch_hz=1.25"}));
+  const slam::SlamConfig set =
+      scenario::ResolvedSlamConfig(scenario::LoadScenario(path, {"slam.notch_hz=1.25"}));
   CHECK(set.imu.filter.notch_frequency_hz == 1.25);
+  const slam::SlamConfig paper =
+      scenario::ResolvedSlamConfig(scenario::LoadScenario(path, {"slam.accel_filter=highpass"}));
+  CHECK(paper.imu.filter.kind == slam::AccelFilterKind::kHighPass);
 }
 
 TEST_CASE("bad scenario input names the file, the line and the key") {

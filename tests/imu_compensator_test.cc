@@ -111,6 +111,41 @@ TEST_CASE("a rocking body that does not move gets no translation from any filter
   }
 }
 
+// The de-skew interpolates the deviation between its values at the IMU's samples; against the
+// deviation computed at each instant, on a sweep whose turn rate swings 0.5-1.5 rad/s at 2 Hz
+// while the body pitches and accelerates at 2 m/s^2, the two move a point 30 m away by less
+// than 0.1 mm (60 um at most), a hundredth of the range noise. The deviation itself reaches
+// centimetres, so it is compared, not only small.
+TEST_CASE("the interpolated deviation matches the deviation at each instant", "[slam]") {
+  slam::ImuCompensator c(Unfiltered());
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  for (int k = 0; k <= 3 * 600; ++k) {  // attitude integrated at 600 Hz, sampled at 150 Hz
+    const double t = k / 600.0;
+    const Vector3d rate(0.0, 0.3 * std::cos(3.0 * t), 1.0 + 0.5 * std::sin(4.0 * M_PI * t));
+    if (k % 4 == 0) {
+      sensors::ImuSample s;
+      s.t_s = t;
+      s.q_world_body = q;
+      s.accel_mps2 = q.conjugate() * Vector3d(2.0 * std::sin(5.0 * t), 1.0, 9.81);
+      s.gyro_radps = rate;
+      c.Add(s);
+    }
+    q = (q * Eigen::Quaterniond(Eigen::AngleAxisd(rate.norm() / 600.0, rate.normalized())))
+            .normalized();
+  }
+  const slam::ImuSweep sweep = c.Sweep(1.0, 2.0);
+  double largest_m = 0.0;
+  for (double t = 1.0005; t < 2.0; t += 0.0031) {
+    const slam::Pose3 exact = sweep.ExactDeviationAt(t);
+    const slam::Pose3 fast = sweep.DeviationAt(t);
+    largest_m = std::max(largest_m, exact.translation().norm());
+    const Vector3d far(30.0, 0.0, 0.0);
+    CAPTURE(t);
+    CHECK((fast * far - exact * far).norm() < 1e-4);
+  }
+  CHECK(largest_m > 0.01);
+}
+
 TEST_CASE("the sweep residual's 12 Jacobian columns match finite differences", "[slam]") {
   slam::Correspondence c;
   c.kind = slam::Correspondence::Kind::kLine;
