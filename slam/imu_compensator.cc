@@ -11,20 +11,6 @@ ImuSweep::ImuSweep(double t0_s, double t1_s, std::vector<double> t_s, std::vecto
     : t0_s_(t0_s), t1_s_(t1_s), t_s_(std::move(t_s)), motion_(std::move(motion)) {
   rotation_.reserve(motion_.size());
   for (const Pose3& T : motion_) rotation_.emplace_back(T.linear());
-  // Eigen's QuaternionBase::slerp, its terms that depend on the ends only.
-  const double one = 1.0 - Eigen::NumTraits<double>::epsilon();
-  for (size_t k = 0; k + 1 < rotation_.size(); ++k) {
-    SlerpTerms terms;
-    const double d = rotation_[k].dot(rotation_[k + 1]);
-    const double abs_d = std::abs(d);
-    terms.linear = abs_d >= one;
-    if (!terms.linear) {
-      terms.theta = std::acos(abs_d);
-      terms.sin_theta = std::sin(terms.theta);
-    }
-    terms.opposite = d < 0.0;
-    slerp_.push_back(terms);
-  }
   end_ = MotionAt(t1_s);
   end_motion_ = PoseToMotion(end_);
   deviation_.reserve(t_s_.size());
@@ -38,23 +24,10 @@ Pose3 ImuSweep::MotionAt(double t_s) const {
   const size_t k = std::upper_bound(t_s_.begin(), t_s_.end(), t_s) - t_s_.begin();
   const double w = (t_s - t_s_[k - 1]) / (t_s_[k] - t_s_[k - 1]);
   Pose3 T = Pose3::Identity();
-  T.linear() = Slerp(k - 1, w).toRotationMatrix();
+  T.linear() = rotation_[k - 1].slerp(w, rotation_[k]).toRotationMatrix();
   T.translation() =
       motion_[k - 1].translation() + w * (motion_[k].translation() - motion_[k - 1].translation());
   return T;
-}
-
-// rotation_[k].slerp(w, rotation_[k + 1]) from the interval's kept terms: the same operations
-// on the same values, so the same bits.
-Eigen::Quaterniond ImuSweep::Slerp(size_t k, double w) const {
-  const SlerpTerms& terms = slerp_[k];
-  double scale0 = 1.0 - w, scale1 = w;
-  if (!terms.linear) {
-    scale0 = std::sin((1.0 - w) * terms.theta) / terms.sin_theta;
-    scale1 = std::sin(w * terms.theta) / terms.sin_theta;
-  }
-  if (terms.opposite) scale1 = -scale1;
-  return Eigen::Quaterniond(scale0 * rotation_[k].coeffs() + scale1 * rotation_[k + 1].coeffs());
 }
 
 Pose3 ImuSweep::ExactDeviationAt(double t_s) const {

@@ -65,18 +65,9 @@ class ImuSweep {
   std::vector<double> t_s_;
   std::vector<Pose3> motion_;
   std::vector<Eigen::Quaterniond> rotation_;  // of motion_, for interpolation
-  // Per interval k (from sample k to k + 1), what Eigen's slerp computes from the two ends alone:
-  // its arc cosine and sine once per interval, not once per point.
-  struct SlerpTerms {
-    double theta = 0.0, sin_theta = 1.0;
-    bool linear = true;     // ends so close that slerp interpolates linearly
-    bool opposite = false;  // ends on opposite hemispheres: the second is negated
-  };
-  std::vector<SlerpTerms> slerp_;
-  std::vector<Pose3> deviation_;  // ExactDeviationAt(t_s_[k])
-  Eigen::Quaterniond Slerp(size_t k, double w) const;
   Pose3 end_ = Pose3::Identity();
   Eigen::Matrix<double, 6, 1> end_motion_ = Eigen::Matrix<double, 6, 1>::Zero();  // of end_
+  std::vector<Pose3> deviation_;  // ExactDeviationAt(t_s_[k]), what DeviationAt interpolates
 };
 
 // Whether an IMU stream whose samples span [first_s, last_s] (count of them) covers t_s: within

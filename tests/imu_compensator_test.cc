@@ -187,37 +187,3 @@ TEST_CASE("a sweep that starts just before the IMU's first sample still gets its
   const double expected_m = 0.25 + 2.0 * lead_s * 0.5 + lead_s * lead_s;
   CHECK(sweep.displacement_m.x() == Approx(expected_m).epsilon(1e-6));
 }
-
-TEST_CASE("the IMU's interpolated attitude is Eigen's slerp, bit for bit", "[slam]") {
-  // Intervals of each kind slerp has: an ordinary turn, ends on opposite hemispheres (100 degrees
-  // about x, then about -x: their quaternions' dot product is cos 100 degrees), and equal ends,
-  // which it interpolates linearly.
-  const double a100 = 100.0 * M_PI / 180.0;
-  const std::vector<Eigen::Matrix3d> rotations = {
-      Eigen::Matrix3d::Identity(),
-      Eigen::AngleAxisd(0.3, Vector3d(1, 2, 3).normalized()).toRotationMatrix(),
-      Eigen::AngleAxisd(a100, Vector3d::UnitX()).toRotationMatrix(),
-      Eigen::AngleAxisd(a100, -Vector3d::UnitX()).toRotationMatrix(),
-      Eigen::AngleAxisd(a100, -Vector3d::UnitX()).toRotationMatrix()};
-  REQUIRE(Eigen::Quaterniond(rotations[2]).dot(Eigen::Quaterniond(rotations[3])) < 0.0);
-  REQUIRE(Eigen::Quaterniond(rotations[3]).dot(Eigen::Quaterniond(rotations[4])) >=
-          1.0 - Eigen::NumTraits<double>::epsilon());
-  std::vector<double> t_s;
-  std::vector<slam::Pose3> motion;
-  for (size_t k = 0; k < rotations.size(); ++k) {
-    t_s.push_back(static_cast<double>(k));
-    slam::Pose3 T = slam::Pose3::Identity();
-    T.linear() = rotations[k];
-    motion.push_back(T);
-  }
-  const slam::ImuSweep sweep(0.0, 4.0, t_s, motion);
-  int differing = 0;
-  for (double t = 0.05; t < 4.0; t += 0.1) {
-    const size_t k = static_cast<size_t>(t);
-    const double w = (t - t_s[k]) / (t_s[k + 1] - t_s[k]);
-    const Eigen::Quaterniond a(rotations[k]), b(rotations[k + 1]);
-    const Eigen::Matrix3d expected = a.slerp(w, b).toRotationMatrix();
-    differing += sweep.MotionAt(t).linear() != expected;
-  }
-  CHECK(differing == 0);
-}
