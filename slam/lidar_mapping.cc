@@ -17,11 +17,7 @@ namespace {
 std::vector<FeaturePoint> Thin(const std::vector<FeaturePoint>& points, double voxel_m) {
   std::vector<std::pair<uint64_t, uint32_t>> keyed(points.size());
   for (size_t i = 0; i < points.size(); ++i) {
-    const Eigen::Array3d cell = (points[i].p_body.array() / voxel_m).floor();
-    const uint64_t key = (static_cast<uint64_t>(static_cast<int64_t>(cell.x()) & 0x1FFFFF) << 42) |
-                         (static_cast<uint64_t>(static_cast<int64_t>(cell.y()) & 0x1FFFFF) << 21) |
-                         static_cast<uint64_t>(static_cast<int64_t>(cell.z()) & 0x1FFFFF);
-    keyed[i] = {key, static_cast<uint32_t>(i)};
+    keyed[i] = {VoxelKey(points[i].p_body, voxel_m), static_cast<uint32_t>(i)};
   }
   std::sort(keyed.begin(), keyed.end());
   std::vector<char> first(points.size(), 0);

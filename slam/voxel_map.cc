@@ -45,14 +45,6 @@ Cell Unpack(uint64_t key) {
   return cell;
 }
 
-// Floor, not truncation: -0.05 belongs to cell -1, not cell 0. Only for in-bound points, whose
-// cells fit the key.
-uint64_t CellKey(const Eigen::Vector3d& p, double cell_m) {
-  return Pack({static_cast<int64_t>(std::floor(p.x() / cell_m)),
-               static_cast<int64_t>(std::floor(p.y() / cell_m)),
-               static_cast<int64_t>(std::floor(p.z() / cell_m))});
-}
-
 bool InBound(const Eigen::Vector3d& p, double bound_m) {
   // Written so that NaN fails it.
   return (p.array().abs() <= 0.5 * bound_m).all();
@@ -65,6 +57,13 @@ bool CentreWithin(const Cell& cube, double cube_m, const Eigen::Vector3d& centre
 }
 
 }  // namespace
+
+// Floor, not truncation: -0.05 belongs to cell -1, not cell 0.
+uint64_t VoxelKey(const Eigen::Vector3d& p, double cell_m) {
+  return Pack({static_cast<int64_t>(std::floor(p.x() / cell_m)),
+               static_cast<int64_t>(std::floor(p.y() / cell_m)),
+               static_cast<int64_t>(std::floor(p.z() / cell_m))});
+}
 
 size_t VoxelMap::KeyHash::operator()(Key key) const {
   // splitmix64's finaliser: std::hash<uint64_t> is the identity, and packed neighbouring keys
@@ -81,8 +80,8 @@ int VoxelMap::Add(const std::vector<Eigen::Vector3d>& points_world,
   int count = 0;
   for (const Eigen::Vector3d& p : points_world) {
     if (!InBound(p, config_.bound_m)) continue;
-    if (!voxels_.insert(CellKey(p, config_.voxel_m)).second) continue;
-    std::vector<Eigen::Vector3f>& cube = cubes_[CellKey(p, config_.cube_m)];
+    if (!voxels_.insert(VoxelKey(p, config_.voxel_m)).second) continue;
+    std::vector<Eigen::Vector3f>& cube = cubes_[VoxelKey(p, config_.cube_m)];
     cube.push_back(p.cast<float>());
     // Read back from the map itself: with a local `Vector3f stored = p.cast<float>()`, GCC 12.2
     // at -O2 handed back p unrounded from `stored.cast<double>()` (local map test, brute force).

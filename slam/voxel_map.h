@@ -22,6 +22,10 @@ struct VoxelMapConfig {
   double bound_m = 500.0;
 };
 
+// The key of the cell of edge cell_m holding p: equal keys, same cell, for cells within 2^20 of
+// the origin on each axis (in-bound points of a valid VoxelMapConfig, or a sweep's own points).
+uint64_t VoxelKey(const Eigen::Vector3d& p, double cell_m);
+
 // Order of every returned list: cubes by (x, y, z) key, lexicographically; within a cube, the
 // order the points were added. Nothing depends on hash-table order, so equal inputs give equal
 // maps. Points are stored in single precision (memory, for maps of ~1e6 points): a returned point
