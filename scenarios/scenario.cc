@@ -91,6 +91,8 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
             "encoder latch-to-receipt latency the SLAM assumes [s]");
   c->Number("slam.start_sigma_m", &k.mapping.start_sigma_m, 1e-4, 10.0,
             "how far a sweep's start may move from the previous sweep's end [m]");
+  c->Number("slam.gravity_sigma_rad", &k.mapping.gravity_sigma_rad, 0.0, 1.0,
+            "how far a sweep's start may tilt from the autopilot's gravity [rad] (0: not held)");
   c->Number("slam.plane_line_ratio", &k.mapping.plane_line_ratio, 0.0, 1.0,
             "a map plane whose neighbours lie on one line (middle eigenvalue under this "
             "fraction of the largest) is fitted to more neighbours (0: off)");

@@ -120,6 +120,7 @@ ImuSweep ImuCompensator::Sweep(double t0_s, double t1_s) const {
   ImuSweep sweep(t0_s, t1_s, std::move(times), std::move(motion));
   sweep.displacement_m = raw_p;
   sweep.velocity_change_mps = raw_v;
+  sweep.up_start_body = q0_inv * Eigen::Vector3d::UnitZ();
   return sweep;
 }
 

@@ -58,6 +58,8 @@ class ImuSweep {
   // started with adds v0 (t1 - t0) and v0.
   Eigen::Vector3d displacement_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity_change_mps = Eigen::Vector3d::Zero();
+  // The autopilot's world up (its gravity direction) in the body frame at t0.
+  Eigen::Vector3d up_start_body = Eigen::Vector3d::UnitZ();
   bool active() const { return !t_s_.empty(); }
 
  private:

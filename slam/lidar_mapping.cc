@@ -8,6 +8,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "slam/so3.h"
+
 namespace nodlab::slam {
 namespace {
 
@@ -163,22 +165,32 @@ std::vector<Correspondence> LidarMapping::Match(const SweepFeatures& sweep, doub
   return cs;
 }
 
-Vector12d LidarMapping::PriorMean(const MotionPrior& prior) const {
-  Vector12d mean = Vector12d::Zero();
-  mean.tail<6>() = prior.mean;
-  return mean;
-}
-
-Matrix12d LidarMapping::PriorInformation(size_t correspondences, const MotionPrior& prior) const {
+// The priors on [e; x], weighed against the correspondences. The start correction's rotation is
+// held at the previous sweep's end and, with the autopilot's up g, its tilt toward g: with u the
+// estimate's up in the body at the start, a correction e turns it to u - e x u, so the tilt
+// residual is (u - g) + [u]x e, which leaves e's turn about u (the heading) free.
+LidarMapping::Prior LidarMapping::PriorFor(size_t correspondences, const Pose3& T_world_start,
+                                           const MotionPrior& prior) const {
   const double scale = static_cast<double>(correspondences) / config_.effective_correspondences *
                        config_.feature_sigma_m * config_.feature_sigma_m;
   Vector12d sigma;
   sigma.head<3>().setConstant(config_.start_sigma_rad);
   sigma.segment<3>(3).setConstant(config_.start_sigma_m);
   sigma.tail<6>() = prior.sigma;
-  Matrix12d information = Matrix12d::Zero();
-  information.diagonal() = scale * sigma.cwiseAbs2().cwiseInverse();
-  return information;
+  Prior p;
+  p.information = Matrix12d::Zero();
+  p.information.diagonal() = scale * sigma.cwiseAbs2().cwiseInverse();
+  p.mean = Vector12d::Zero();
+  p.mean.tail<6>() = prior.mean;
+  if (prior.up_start_body && config_.gravity_sigma_rad > 0.0) {
+    const Eigen::Vector3d u = T_world_start.linear().transpose() * Eigen::Vector3d::UnitZ();
+    const Eigen::Matrix3d A = Hat(u);
+    const double w = scale / (config_.gravity_sigma_rad * config_.gravity_sigma_rad);
+    p.information.topLeftCorner<3, 3>() += w * A.transpose() * A;
+    p.mean.head<3>() = p.information.topLeftCorner<3, 3>().ldlt().solve(
+        -w * A.transpose() * (u - *prior.up_start_body));
+  }
+  return p;
 }
 
 Vector12d LidarMapping::Register(const SweepFeatures& sweep_in, double t0_s, double t1_s,
@@ -244,7 +256,8 @@ Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, double t0_s, do
       if (round == 0) r = m;  // else keep the last round that solved
       break;
     }
-    ex = SolveSweepLm(cs, ex, PriorInformation(cs.size(), prior), PriorMean(prior), lm, &m.lm);
+    const Prior p = PriorFor(cs.size(), T_world_start, prior);
+    ex = SolveSweepLm(cs, ex, p.information, p.mean, lm, &m.lm);
     m.registered = true;
     r = m;
     last = std::move(cs);

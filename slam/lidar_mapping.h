@@ -62,6 +62,12 @@ struct MappingConfig {
   // mid-sweep).
   double start_sigma_m = 0.04;
   double start_sigma_rad = 0.014;
+  // How far the sweep's start may tilt from the autopilot's gravity [rad]; 0: not held at all.
+  // Without it roll and pitch are held only by the map, which tilts slowly where each new part
+  // is registered slightly tilted (the held-out warehouse: 0.4 degrees of pitch by 20 s). The
+  // autopilot's tilt error is about 0.2 degrees, so this holds the start loosely, as LOAM's
+  // mapping blends in the IMU's roll and pitch.
+  double gravity_sigma_rad = 0.01;
   // Each round re-matches, so a round needs few iterations.
   LmConfig lm{8};
   // A start's own round only has to tell which start leads to the better fit; the rounds after
@@ -79,6 +85,9 @@ struct MappingConfig {
 struct MotionPrior {
   Vector6d mean = Vector6d::Zero();
   Vector6d sigma = Vector6d::Constant(1e3);  // rotation [rad] then translation [m]
+  // The autopilot's world up at the sweep's start, in the body frame there: when known, the
+  // start's tilt is held toward it (MappingConfig::gravity_sigma_rad).
+  std::optional<Eigen::Vector3d> up_start_body;
 };
 
 struct MappingReport {
@@ -127,8 +136,12 @@ class LidarMapping {
                          const Local& map, int rounds, const LmConfig& lm,
                          KeptCorrespondences* kept, MappingReport* report,
                          const Vector12d* start = nullptr, int stride = 1) const;
-  Vector12d PriorMean(const MotionPrior& prior) const;
-  Matrix12d PriorInformation(size_t correspondences, const MotionPrior& prior) const;
+  struct Prior {
+    Matrix12d information;
+    Vector12d mean;
+  };
+  Prior PriorFor(size_t correspondences, const Pose3& T_world_start,
+                 const MotionPrior& prior) const;
   struct Nearby {
     int count = 0;
     std::array<Eigen::Vector3d, LocalMap::kMaxK> points;

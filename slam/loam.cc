@@ -189,6 +189,7 @@ MappingJob Loam::PrepareMapping(double t1_s, const ImuSweep& imu) const {
   job.t1_s = t1_s;
   job.T_world_start = T_world_sweep_start_;
   job.prior = Predict(t1_s, imu);
+  if (imu.active()) job.prior.up_start_body = imu.up_start_body;
   job.guess = odometry_.has_reference() ? partial_ : job.prior.mean;
   job.deskewed = Deskew(sweep_, imu, DeskewFor::kMapping);
   job.imu = imu;

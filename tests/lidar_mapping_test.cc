@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <optional>
+#include <random>
 
 #include "slam/lidar_mapping.h"
 
@@ -94,4 +96,86 @@ TEST_CASE("the wider plane look-up takes no fewer neighbours than the first", "[
   CHECK_THROWS_AS(LidarMapping(config), std::invalid_argument);
   config.plane_wide_neighbours = LocalMap::kMaxK;
   CHECK_NOTHROW(LidarMapping(config));
+}
+
+namespace {
+
+// A 6 m x 5 m x 2.6 m room about the body: its walls, floor and ceiling, either as map points on
+// a 10 cm grid or as random points on them (a sweep's planar features, off the map's grid).
+std::vector<Vector3d> RoomSurfaces(std::mt19937_64* rng, int random_points) {
+  const Vector3d half(3.0, 2.5, 1.3);
+  std::vector<Vector3d> out;
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int axis = 0; axis < 3; ++axis) {
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    for (double side : {-1.0, 1.0}) {
+      const auto add = [&](double a, double b) {
+        Vector3d p;
+        p[axis] = side * half[axis];
+        p[u] = a;
+        p[v] = b;
+        out.push_back(p);
+      };
+      if (rng == nullptr) {
+        for (double a = -half[u] + 0.05; a < half[u]; a += 0.1)
+          for (double b = -half[v] + 0.05; b < half[v]; b += 0.1) add(a, b);
+      } else {
+        // Away from the faces' edges, where a plane fitted to neighbours from two faces would
+        // pull the registration by itself.
+        for (int i = 0; i < random_points; ++i) {
+          add(unit(*rng) * (half[u] - 0.3), unit(*rng) * (half[v] - 0.3));
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// The start correction's rotation when a level body, in a map that has tilted by tilt_rad about
+// x, is registered with the autopilot's up up_body (in the body) and gravity_sigma_rad.
+Vector3d StartTurn(double tilt_rad, std::optional<Vector3d> up_body, double gravity_sigma_rad) {
+  MappingConfig config;
+  config.gravity_sigma_rad = gravity_sigma_rad;
+  LidarMapping mapping(config);
+  ProjectedSweep map;
+  map.planes = RoomSurfaces(nullptr, 0);
+  Pose3 T_world_start = Pose3::Identity();
+  T_world_start.linear() = Eigen::AngleAxisd(tilt_rad, Vector3d::UnitX()).toRotationMatrix();
+  mapping.Insert(map, T_world_start);
+  std::mt19937_64 rng(7);
+  SweepFeatures sweep;
+  std::uniform_real_distribution<double> when(0.0, 1.0);
+  for (const Vector3d& p : RoomSurfaces(&rng, 60)) sweep.less_flat.push_back({p, when(rng), 0});
+  MotionPrior prior;
+  prior.sigma.setConstant(0.01);
+  prior.up_start_body = up_body;
+  MappingReport report;
+  const Vector12d ex =
+      mapping.Register(sweep, 0.0, 1.0, T_world_start, Vector6d::Zero(), prior, &report);
+  REQUIRE(report.registered);
+  return ex.head<3>();
+}
+
+}  // namespace
+
+TEST_CASE("the autopilot's gravity turns a tilted start toward level, and only its tilt",
+          "[slam]") {
+  // The map and the start agree, 2 degrees tilted about x; the autopilot says the body is level.
+  const double tilt = 2.0 * M_PI / 180.0;
+  const Vector3d level = Vector3d::UnitZ();
+  const Vector3d loose = StartTurn(tilt, level, 0.01);
+  const Vector3d firm = StartTurn(tilt, level, 0.003);
+  INFO("loose " << loose.transpose() << ", firm " << firm.transpose());
+  // Toward level (a turn of -tilt about x), the map still holding most of the tilt.
+  CHECK(loose.x() < -0.02 * tilt);
+  CHECK(loose.x() > -0.5 * tilt);
+  CHECK(firm.x() < 2.0 * loose.x());
+  // The heading and the other tilt axis move only as the map's fit of the turned start asks.
+  CHECK(std::abs(loose.y()) < 0.05 * std::abs(loose.x()));
+  CHECK(std::abs(loose.z()) < 0.05 * std::abs(loose.x()));
+  // Nothing pulls where the autopilot agrees with the estimate, or where gravity is not used.
+  const Vector3d agreed = Eigen::AngleAxisd(-tilt, Vector3d::UnitX()) * Vector3d::UnitZ();
+  CHECK(StartTurn(tilt, agreed, 0.01).norm() < 1e-3 * tilt);
+  CHECK(StartTurn(tilt, level, 0.0).norm() < 1e-3 * tilt);
+  CHECK(StartTurn(tilt, std::nullopt, 0.01).norm() < 1e-3 * tilt);
 }
