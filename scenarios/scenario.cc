@@ -96,6 +96,9 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
   c->Number("slam.plane_line_ratio", &k.mapping.plane_line_ratio, 0.0, 1.0,
             "a map plane whose neighbours lie on one line (middle eigenvalue under this "
             "fraction of the largest) is fitted to more neighbours (0: off)");
+  c->Number("slam.plane_line_reach_m", &k.mapping.plane_line_reach_m, 0.0, 10.0,
+            "when those still lie on one line, their plane serves only features this close to "
+            "the line [m]");
   c->Integer("slam.plane_wide_neighbours", &s->slam_plane_wide_neighbours, 5, 64,
              "how many neighbours that wider look-up takes");
   c->Number("slam.motion_sigma_imu_m", &k.motion_sigma_imu_m, 1e-4, 10.0,

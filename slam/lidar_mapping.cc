@@ -117,7 +117,13 @@ bool LidarMapping::PlaneAt(const LocalMap& map, const Eigen::Vector3d& p, Corres
   // gates/indoor_short its ATE budget.
   if (OnOneLine(*h)) {
     std::optional<Nearby> wide = NeighboursOf(map, p, config_.plane_wide_neighbours, k + 1);
-    if (wide && !OnOneLine(*wide)) h = wide;
+    if (wide && !OnOneLine(*wide)) {
+      h = wide;
+    } else {
+      const Eigen::Vector3d offset = p - h->centroid;
+      const Eigen::Vector3d along = h->eigenvectors.col(2);
+      if ((offset - offset.dot(along) * along).norm() > config_.plane_line_reach_m) return false;
+    }
   }
   const Eigen::Vector3d normal = h->eigenvectors.col(0);
   for (int i = 0; i < h->count; ++i) {

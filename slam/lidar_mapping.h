@@ -43,6 +43,11 @@ struct MappingConfig {
   // when those reach the scan lines beside it its plane is fitted to them. 0 turns this off.
   double plane_line_ratio = 0.2;
   int plane_wide_neighbours = 15;
+  // When even those lie on one line, its plane is kept only for a feature this close to the line
+  // [m]: the normal is free to turn about the line, so the residual's error grows with the
+  // feature's distance from it. Farther out, on a wall crossed by one scan line of a sparse map
+  // (the first sweeps), such planes stood across the wall and pulled the registration along it.
+  double plane_line_reach_m = 0.3;
   // The sweep's own features are thinned to one per voxel of these sizes before matching (LOAM
   // downsizes the current cloud too) [m].
   double sweep_edge_voxel_m = 0.1;
