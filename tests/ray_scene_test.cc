@@ -104,7 +104,8 @@ Agreement CompareWorld(const std::string& world_file, int rays) {
 TEST_CASE("Embree agrees with mj_ray within 0.1 mm in every shipped world", "[sensors]") {
   for (const char* world : {"sim/worlds/building_floor.xml", "sim/worlds/closed_room.xml",
                             "sim/worlds/courtyard.xml", "sim/worlds/office_long_corridor.xml",
-                            "sim/worlds/warehouse_aisles.xml", "sim/worlds/atrium_floor.xml"}) {
+                            "sim/worlds/warehouse_aisles.xml", "sim/worlds/atrium_floor.xml",
+                            "sim/worlds/parking_garage.xml", "sim/worlds/lab_suite.xml"}) {
     const Agreement a = CompareWorld(world, 4000);
     INFO(world << ": " << a.hits << " hits of " << a.rays << ", worst " << a.worst_m << " m, "
                << a.mismatched << " mismatched");

@@ -45,7 +45,8 @@ TEST_CASE("every shipped world loads with the vehicle") {
 TEST_CASE("every held-out validation world loads with the vehicle") {
   // Floors the SLAM was not developed on (README, "Held-out floors"); the atrium's floor is a slab
   // of boxes round its void, so no geom is called "floor" there.
-  for (const char* name : {"office_long_corridor", "warehouse_aisles", "atrium_floor"}) {
+  for (const char* name : {"office_long_corridor", "warehouse_aisles", "atrium_floor",
+                           "parking_garage", "lab_suite"}) {
     const sim::WorldModel w =
         sim::WorldModel::Load(test::SourcePath("sim/worlds/") + name + ".xml", kVehicle);
     CHECK(w.model()->ngeom > 40);
