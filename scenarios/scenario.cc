@@ -101,6 +101,8 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
             "the line [m]");
   c->Integer("slam.plane_wide_neighbours", &s->slam_plane_wide_neighbours, 5, 64,
              "how many neighbours that wider look-up takes");
+  c->Number("slam.guess_gate_sigma", &k.mapping.guess_gate_sigma, 1.0, 1e9,
+            "an odometry guess this many motion-prior sigmas off is not a mapping start");
   c->Number("slam.motion_sigma_imu_m", &k.motion_sigma_imu_m, 1e-4, 10.0,
             "sigma of the IMU's predicted displacement over a sweep [m]");
   c->Integer("slam.scans_per_odometry", &s->slam_scans_per_odometry, 1, 1000,

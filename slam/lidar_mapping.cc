@@ -33,10 +33,9 @@ std::vector<FeaturePoint> Thin(const std::vector<FeaturePoint>& points, double v
   return kept;
 }
 
-// An odometry guess within one sigma of the prediction, on every axis, leads where the prediction
-// would: one start is enough.
-bool WithinPrior(const Vector6d& x0, const MotionPrior& prior) {
-  return ((x0 - prior.mean).cwiseAbs().array() < prior.sigma.array()).all();
+// Whether an odometry guess lies within this many of the prediction's sigmas on every axis.
+bool WithinPrior(const Vector6d& x0, const MotionPrior& prior, double sigmas) {
+  return ((x0 - prior.mean).cwiseAbs().array() < sigmas * prior.sigma.array()).all();
 }
 
 }  // namespace
@@ -211,10 +210,14 @@ Vector12d LidarMapping::Register(const SweepFeatures& sweep_in, double t0_s, dou
   // One short round from each start, then the better one goes on.
   LmConfig start_lm = config_.lm;
   start_lm.max_iterations = config_.start_iterations;
+  // A guess within one sigma of the prediction leads where the prediction would: one start is
+  // enough. One beyond guess_gate_sigma is not a start at all.
+  const bool plausible = WithinPrior(x0, prior, config_.guess_gate_sigma);
   MappingReport best_report;
-  Vector12d best = RegisterFrom(sweep, t0_s, t1_s, T_world_start, x0, prior, map, 1, start_lm,
-                                &kept, &best_report, nullptr, config_.start_stride);
-  if (!WithinPrior(x0, prior)) {
+  Vector12d best = RegisterFrom(sweep, t0_s, t1_s, T_world_start, plausible ? x0 : prior.mean,
+                                prior, map, 1, start_lm, &kept, &best_report, nullptr,
+                                config_.start_stride);
+  if (plausible && !WithinPrior(x0, prior, 1.0)) {
     MappingReport other_report;
     const Vector12d other =
         RegisterFrom(sweep, t0_s, t1_s, T_world_start, prior.mean, prior, map, 1, start_lm, &kept,

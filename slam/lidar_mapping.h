@@ -83,6 +83,12 @@ struct MappingConfig {
   // the better one near the solution needs far fewer than the refinement, which matches them all.
   // At 2, 11% fewer instructions in all.
   int start_stride = 2;
+  // An odometry guess farther than this many of the motion prior's sigmas from it, on any axis,
+  // is not a start. The prediction carries the IMU (its sigmas cover the accelerometer's bias and
+  // tilt leak over a sweep); the odometry can be metres off where an axis is degenerate: at 2 m/s
+  // along the west corridor it once guessed 1.5 m backwards against the prediction's 2 m forwards,
+  // fitted the self-similar corridor as closely, won, and the estimate slid 11 m.
+  double guess_gate_sigma = 5.0;
 };
 
 // What the sweep's motion should be before the map is consulted: from the velocity carried over
@@ -114,7 +120,8 @@ class LidarMapping {
   // T_world_start T(e) and ended at T_world_start T(e) T(x). Nothing is added to the map.
   // Registration is started from x0 and, when x0 lies outside the prior's one-sigma box, also
   // from the prior's mean; the start that ends with more close matches wins (a poor odometry
-  // guess in a fast turn can lead the solver to a wrong minimum).
+  // guess in a fast turn can lead the solver to a wrong minimum). An x0 beyond
+  // MappingConfig::guess_gate_sigma is dropped: the prior's mean is the only start.
   Vector12d Register(const SweepFeatures& sweep, double t0_s, double t1_s,
                      const Pose3& T_world_start, const Vector6d& x0, const MotionPrior& prior,
                      MappingReport* report) const;

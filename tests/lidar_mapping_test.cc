@@ -100,13 +100,14 @@ TEST_CASE("the wider plane look-up takes no fewer neighbours than the first", "[
 
 namespace {
 
-// A 6 m x 5 m x 2.6 m room about the body: its walls, floor and ceiling, either as map points on
-// a 10 cm grid or as random points on them (a sweep's planar features, off the map's grid).
-std::vector<Vector3d> RoomSurfaces(std::mt19937_64* rng, int random_points) {
-  const Vector3d half(3.0, 2.5, 1.3);
+// The faces of a box about the body (without its two faces across x when open_ends), either as
+// map points on a 10 cm grid or as random points on them (a sweep's planar features, off the
+// map's grid).
+std::vector<Vector3d> BoxSurfaces(const Vector3d& half, bool open_ends, std::mt19937_64* rng,
+                                  int random_points) {
   std::vector<Vector3d> out;
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  for (int axis = 0; axis < 3; ++axis) {
+  for (int axis = open_ends ? 1 : 0; axis < 3; ++axis) {
     const int u = (axis + 1) % 3, v = (axis + 2) % 3;
     for (double side : {-1.0, 1.0}) {
       const auto add = [&](double a, double b) {
@@ -129,6 +130,11 @@ std::vector<Vector3d> RoomSurfaces(std::mt19937_64* rng, int random_points) {
     }
   }
   return out;
+}
+
+// A 6 m x 5 m x 2.6 m room.
+std::vector<Vector3d> RoomSurfaces(std::mt19937_64* rng, int random_points) {
+  return BoxSurfaces(Vector3d(3.0, 2.5, 1.3), false, rng, random_points);
 }
 
 // The start correction's rotation when a level body, in a map that has tilted by tilt_rad about
@@ -178,4 +184,67 @@ TEST_CASE("the autopilot's gravity turns a tilted start toward level, and only i
   CHECK(StartTurn(tilt, agreed, 0.01).norm() < 1e-3 * tilt);
   CHECK(StartTurn(tilt, level, 0.0).norm() < 1e-3 * tilt);
   CHECK(StartTurn(tilt, std::nullopt, 0.01).norm() < 1e-3 * tilt);
+}
+
+namespace {
+
+// The registered end of a sweep at rest in a 2 m wide corridor along x, open at both ends (no
+// constraint along it), from the odometry's guess x0 and the prior (at rest, 0.15 m, 0.01 rad).
+Pose3 CorridorEnd(const Vector6d& x0, double guess_gate_sigma) {
+  MappingConfig config;
+  config.guess_gate_sigma = guess_gate_sigma;
+  LidarMapping mapping(config);
+  const Vector3d half(10.0, 1.0, 1.3);
+  ProjectedSweep map;
+  map.planes = BoxSurfaces(half, true, nullptr, 0);
+  mapping.Insert(map, Pose3::Identity());
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> when(0.0, 1.0);
+  SweepFeatures sweep;
+  for (const Vector3d& p : BoxSurfaces(half, true, &rng, 100)) {
+    sweep.less_flat.push_back({p, when(rng), 0});
+  }
+  MotionPrior prior;
+  prior.sigma << 0.01, 0.01, 0.01, 0.15, 0.15, 0.15;
+  MappingReport report;
+  const Vector12d ex = mapping.Register(sweep, 0.0, 1.0, Pose3::Identity(), x0, prior, &report);
+  REQUIRE(report.registered);
+  return MotionToPose(ex.head<6>()) * MotionToPose(ex.tail<6>());
+}
+
+}  // namespace
+
+TEST_CASE("an odometry guess far outside the motion prior is not a mapping start", "[slam]") {
+  // 1 m along the corridor is 6.7 of the prior's sigmas: the corridor fits that start as well as
+  // the prior's, so only the gate keeps the registration from staying there.
+  Vector6d far = Vector6d::Zero();
+  far(3) = 1.0;
+  const Pose3 gated = CorridorEnd(far, 5.0);
+  const Pose3 ungated = CorridorEnd(far, 1e9);
+  INFO("gated " << gated.translation().transpose() << ", ungated "
+                << ungated.translation().transpose());
+  CHECK(std::abs(gated.translation().x()) < 0.05);
+  CHECK(ungated.translation().x() > 0.5);
+  // Within the gate the guess still starts: 0.5 m (3.3 sigmas) is kept along the open axis.
+  Vector6d near = Vector6d::Zero();
+  near(3) = 0.5;
+  CHECK(CorridorEnd(near, 5.0).translation().x() > 0.25);
+}
+
+TEST_CASE("a one-line map plane serves only features near its line", "[slam]") {
+  // One scan line across a ceiling and nothing else within a metre: its plane's normal is free
+  // to turn about the line (y), so only a feature close to the line may use it.
+  ProjectedSweep strip;
+  AddLine(&strip, 0.0, 2.0, ZigZag);
+  MappingConfig config;
+  CHECK(PlaneAt(strip, Vector3d(0.1, 0.0, 1.99), config).found);
+  CHECK_FALSE(PlaneAt(strip, Vector3d(0.5, 0.0, 1.99), config).found);
+  config.plane_line_reach_m = 1.0;
+  CHECK(PlaneAt(strip, Vector3d(0.5, 0.0, 1.99), config).found);
+  // A plane fitted to the lines beside it serves features anywhere within the neighbour bound.
+  ProjectedSweep ceiling;
+  AddLine(&ceiling, -0.6, 2.0, Flat);
+  AddLine(&ceiling, 0.0, 2.0, ZigZag);
+  AddLine(&ceiling, 0.6, 2.0, Flat);
+  CHECK(PlaneAt(ceiling, Vector3d(0.35, 0.0, 1.99), MappingConfig()).found);
 }
