@@ -192,8 +192,8 @@ LidarMapping::Prior LidarMapping::PriorFor(size_t correspondences, const Pose3& 
     const Eigen::Matrix3d A = Hat(u);
     const double w = scale / (config_.gravity_sigma_rad * config_.gravity_sigma_rad);
     p.information.topLeftCorner<3, 3>() += w * A.transpose() * A;
-    p.mean.head<3>() = p.information.topLeftCorner<3, 3>().ldlt().solve(
-        -w * A.transpose() * (u - *prior.up_start_body));
+    p.mean.head<3>() = p.information.topLeftCorner<3, 3>().ldlt().solve(-w * A.transpose() *
+                                                                        (u - *prior.up_start_body));
   }
   return p;
 }
@@ -214,9 +214,9 @@ Vector12d LidarMapping::Register(const SweepFeatures& sweep_in, double t0_s, dou
   // enough. One beyond guess_gate_sigma is not a start at all.
   const bool plausible = WithinPrior(x0, prior, config_.guess_gate_sigma);
   MappingReport best_report;
-  Vector12d best = RegisterFrom(sweep, t0_s, t1_s, T_world_start, plausible ? x0 : prior.mean,
-                                prior, map, 1, start_lm, &kept, &best_report, nullptr,
-                                config_.start_stride);
+  Vector12d best =
+      RegisterFrom(sweep, t0_s, t1_s, T_world_start, plausible ? x0 : prior.mean, prior, map, 1,
+                   start_lm, &kept, &best_report, nullptr, config_.start_stride);
   if (plausible && !WithinPrior(x0, prior, 1.0)) {
     MappingReport other_report;
     const Vector12d other =
