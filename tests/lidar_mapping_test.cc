@@ -1,6 +1,7 @@
-// The mapping's plane look-up against hand-made maps: a planar feature whose five nearest map
-// points lie on one scan line gets the surface's own plane when more neighbours reach the scan
-// lines beside it.
+// The mapping against hand-made maps: a planar feature whose five nearest map points lie on one
+// scan line gets the surface's own plane when more neighbours reach the scan lines beside it, and
+// a single line's plane only when it is near the line; the autopilot's gravity turns a tilted
+// start toward level; an odometry guess far outside the motion prior is not a start.
 #include <catch2/catch.hpp>
 
 #include <cmath>
