@@ -84,10 +84,12 @@ struct MappingConfig {
   // At 2, 11% fewer instructions in all.
   int start_stride = 2;
   // An odometry guess farther than this many of the motion prior's sigmas from it, on any axis,
-  // is not a start. The prediction carries the IMU (its sigmas cover the accelerometer's bias and
-  // tilt leak over a sweep); the odometry can be metres off where an axis is degenerate: at 2 m/s
-  // along the west corridor it once guessed 1.5 m backwards against the prediction's 2 m forwards,
-  // fitted the self-similar corridor as closely, won, and the estimate slid 11 m.
+  // is not a start. The prediction's sigmas cover what the IMU adds over one sweep (the
+  // accelerometer's bias and tilt leak); the odometry can be metres off where an axis is
+  // degenerate: at 2 m/s along the west corridor it once guessed 1.5 m backwards against the
+  // prediction's 2 m forwards, fitted the self-similar corridor as closely, won, and the estimate
+  // slid 11 m. The prediction's carried velocity can drift too, along a long plain corridor, and
+  // the gate then keeps the drifted start (the held-out corridor, slam/README.md).
   double guess_gate_sigma = 5.0;
 };
 
