@@ -108,6 +108,7 @@ void SlamSession::Finish(const std::string& out_dir) {
   }
   if (occupancy_) occupancy_->Write(out_dir + "/map.bt");
   const slam::SlamStats& st = loam_->stats();
+  const Eigen::Vector3d& b = loam_->accel_bias_mps2();
   nlohmann::json events = nlohmann::json::array();
   for (const slam::SlamEvent& e : loam_->events())
     events.push_back({{"t_s", e.t_s}, {"what", e.what}});
@@ -122,6 +123,7 @@ void SlamSession::Finish(const std::string& out_dir) {
                             {"mapping_unconverged", st.mapping_unconverged},
                             {"map_edge_points", loam_->mapping().edge_map().size()},
                             {"map_plane_points", loam_->mapping().plane_map().size()},
+                            {"accel_bias_mps2", {b.x(), b.y(), b.z()}},
                             {"events", events}};
   std::ofstream out(out_dir + "/slam.json");
   out << j.dump(2) << "\n";

@@ -4,6 +4,7 @@
 find_package(nanoflann REQUIRED)
 find_package(Threads REQUIRED)
 add_library(nodlab_slam
+  accel_bias_estimator.cc
   accel_filter.cc
   feature_extractor.cc
   imu_compensator.cc

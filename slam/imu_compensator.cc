@@ -98,28 +98,37 @@ ImuSweep ImuCompensator::Sweep(double t0_s, double t1_s) const {
   Eigen::Vector3d a_prev = Eigen::Vector3d::Zero();
   Eigen::Vector3d raw_v = Eigen::Vector3d::Zero(), raw_p = Eigen::Vector3d::Zero();
   Eigen::Vector3d raw_prev = Eigen::Vector3d::Zero();
+  // The same integrals of the rotation alone: how a body-frame bias moves raw_p and raw_v.
+  Eigen::Matrix3d B = Eigen::Matrix3d::Zero(), C = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d R_prev = Eigen::Matrix3d::Identity();
   for (size_t k = 0; k < times.size(); ++k) {
     const Sample s = At(times[k]);
     const Eigen::Quaterniond q_rel = q0_inv * s.q_world_body;
     Eigen::Vector3d a = q0_inv * s.accel_mps2;
     const Eigen::Vector3d raw = q_rel * s.raw_accel_mps2 + g0;
+    const Eigen::Matrix3d R = q_rel.toRotationMatrix();
     if (k > 0) {
       const double dt = times[k] - times[k - 1];
       p += v * dt + (a_prev / 3.0 + a / 6.0) * dt * dt;  // exact for linear acceleration
       v += 0.5 * (a_prev + a) * dt;
       raw_p += raw_v * dt + (raw_prev / 3.0 + raw / 6.0) * dt * dt;
       raw_v += 0.5 * (raw_prev + raw) * dt;
+      B += C * dt + (R_prev / 3.0 + R / 6.0) * dt * dt;
+      C += 0.5 * (R_prev + R) * dt;
     }
     a_prev = a;
     raw_prev = raw;
+    R_prev = R;
     Pose3 T = Pose3::Identity();
-    if (config_.orientation) T.linear() = q_rel.toRotationMatrix();
+    if (config_.orientation) T.linear() = R;
     if (config_.acceleration) T.translation() = p;
     motion.push_back(T);
   }
   ImuSweep sweep(t0_s, t1_s, std::move(times), std::move(motion));
   sweep.displacement_m = raw_p;
   sweep.velocity_change_mps = raw_v;
+  sweep.displacement_per_bias = B;
+  sweep.velocity_change_per_bias = C;
   sweep.up_start_body = q0_inv * Eigen::Vector3d::UnitZ();
   return sweep;
 }

@@ -58,6 +58,16 @@ class ImuSweep {
   // started with adds v0 (t1 - t0) and v0.
   Eigen::Vector3d displacement_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity_change_mps = Eigen::Vector3d::Zero();
+  // What a body-frame accelerometer bias b takes from them: removing b gives displacement_m - B b
+  // and velocity_change_mps - C b (B, C: the same integrals of the body's rotation alone) [s^2, s].
+  Eigen::Matrix3d displacement_per_bias = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d velocity_change_per_bias = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d DisplacementWithout(const Eigen::Vector3d& bias_mps2) const {
+    return displacement_m - displacement_per_bias * bias_mps2;
+  }
+  Eigen::Vector3d VelocityChangeWithout(const Eigen::Vector3d& bias_mps2) const {
+    return velocity_change_mps - velocity_change_per_bias * bias_mps2;
+  }
   // The autopilot's world up (its gravity direction) in the body frame at t0.
   Eigen::Vector3d up_start_body = Eigen::Vector3d::UnitZ();
   bool active() const { return !t_s_.empty(); }

@@ -274,8 +274,13 @@ Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, double t0_s, do
   if (!r.registered) ex = guess;
   // The last round's matches at the solution: cheaper than matching again, and as comparable
   // between starts.
-  for (const Correspondence& c : last)
-    r.close_matches += std::abs(SweepResidual(c, ex, nullptr)) < 0.05;
+  for (const Correspondence& c : last) {
+    if (std::abs(SweepResidual(c, ex, nullptr)) >= 0.05) continue;
+    ++r.close_matches;
+    const Eigen::Matrix3d along = c.axis * c.axis.transpose();
+    r.translation_information +=
+        c.kind == Correspondence::Kind::kPlane ? along : Eigen::Matrix3d(Eigen::Matrix3d::Identity() - along);
+  }
   if (report) *report = r;
   return ex;
 }

@@ -110,6 +110,10 @@ struct MappingReport {
   // Correspondences within 5 cm at the solution, after matching again there: how well the sweep
   // fits the map, comparable between starting points.
   int close_matches = 0;
+  // How firmly those close matches fix the sweep's translation, in the body frame at its start:
+  // the sum of n n^T over plane matches and of (I - d d^T) over line matches (unit normal n,
+  // direction d). An eigenvalue is how many matches' worth constrain its direction.
+  Eigen::Matrix3d translation_information = Eigen::Matrix3d::Zero();
   LmReport lm;
 };
 

@@ -21,6 +21,7 @@ Loam::Loam(const SlamConfig& config, const sensors::LidarMount& mount,
       imu_(config.imu),
       odometry_(config.odometry),
       mapping_(config.mapping),
+      bias_(config.accel_bias),
       T_world_sweep_start_(T_world_body_start),
       worker_(config.threaded_mapping ? std::make_unique<MappingWorker>(mapping_) : nullptr) {}
 
@@ -104,7 +105,8 @@ MotionPrior Loam::Predict(double t1_s, const ImuSweep& imu) const {
                              ? Vector6d(PoseToMotion(imu.end_motion())).head<3>()
                              : Eigen::Vector3d(last_motion_.head<3>() * T / last_duration_s_);
   prior.mean.tail<3>() =
-      velocity_mps_ * T + (with_imu ? imu.displacement_m : Eigen::Vector3d::Zero());
+      velocity_mps_ * T +
+      (with_imu ? imu.DisplacementWithout(bias_.bias_mps2()) : Eigen::Vector3d::Zero());
   const double rad =
       with_imu && config_.imu.orientation ? config_.motion_sigma_imu_rad : config_.motion_sigma_rad;
   const double m = with_imu ? config_.motion_sigma_imu_m : config_.motion_sigma_m;
@@ -117,10 +119,14 @@ MotionPrior Loam::Predict(double t1_s, const ImuSweep& imu) const {
 void Loam::CarryVelocity(const Vector6d& x, double duration_s, const ImuSweep& imu) {
   const Eigen::Matrix3d R_start_end = MotionToPose(x).linear();
   if (imu.active()) {
-    const Eigen::Vector3d v0 = (x.tail<3>() - imu.displacement_m) / duration_s;
-    velocity_mps_ = R_start_end.transpose() * (v0 + imu.velocity_change_mps);
+    const Eigen::Vector3d& b = bias_.bias_mps2();
+    const Eigen::Vector3d v0 = (x.tail<3>() - imu.DisplacementWithout(b)) / duration_s;
+    velocity_mps_ = R_start_end.transpose() * (v0 + imu.VelocityChangeWithout(b));
+    velocity_per_bias_ = R_start_end.transpose() *
+                         (imu.displacement_per_bias / duration_s - imu.velocity_change_per_bias);
   } else {
     velocity_mps_ = R_start_end.transpose() * (x.tail<3>() / duration_s);
+    velocity_per_bias_.setZero();
   }
 }
 
@@ -189,7 +195,11 @@ MappingJob Loam::PrepareMapping(double t1_s, const ImuSweep& imu) const {
   job.t1_s = t1_s;
   job.T_world_start = T_world_sweep_start_;
   job.prior = Predict(t1_s, imu);
-  if (imu.active()) job.prior.up_start_body = imu.up_start_body;
+  job.prior_per_bias = (t1_s - sweep_t0_s_) * velocity_per_bias_;
+  if (imu.active()) {
+    job.prior.up_start_body = imu.up_start_body;
+    job.prior_per_bias -= imu.displacement_per_bias;
+  }
   job.guess = odometry_.has_reference() ? partial_ : job.prior.mean;
   job.deskewed = Deskew(sweep_, imu, DeskewFor::kMapping);
   job.imu = imu;
@@ -232,6 +242,12 @@ void Loam::TakeMapping(const MappingJob& job) {
       ++stats_.mapping_unconverged;
       Log(job.t1_s, Format("mapping: not converged, last step %.2g", report.lm.last_step));
     }
+  }
+  // What the prior missed, where the map saw it, teaches the bias, before the velocity that the
+  // next prior starts from is carried with it.
+  if (report.registered && stats_.sweeps > 1 && job.imu.active()) {
+    bias_.Update(job.t1_s - job.t0_s, x.tail<3>() - job.prior.mean.tail<3>(), job.prior_per_bias,
+                 report.translation_information);
   }
   // The next sweep starts where this one ended, in the body frame at t1.
   CarryVelocity(x, job.t1_s - job.t0_s, job.imu);

@@ -27,6 +27,7 @@
 #include "slam/feature_extractor.h"
 #include "slam/frames.h"
 #include "slam/imu_compensator.h"
+#include "slam/accel_bias_estimator.h"
 #include "slam/lidar_mapping.h"
 #include "slam/lidar_odometry.h"
 #include "slam/mapping_job.h"
@@ -43,6 +44,8 @@ struct SlamConfig {
   OdometryConfig odometry;
   MappingConfig mapping;
   ImuCompensatorConfig imu;
+  // The accelerometer's bias, learnt where the map sees the motion and removed from the prior.
+  AccelBiasConfig accel_bias;
   // Use the IMU compensator at all; false is LOAM alone (constant-velocity de-skew).
   bool use_imu = true;
   // Odometry runs every this many scan lines (10 = 4 Hz at 40 scans/s), and at each sweep's end.
@@ -113,6 +116,8 @@ class Loam {
   void set_stage_observer(StageObserver* observer) { observer_ = observer; }
   const std::vector<SlamEvent>& events() const { return events_; }
   const SlamStats& stats() const { return stats_; }
+  // The accelerometer bias the prior removes [m/s^2], body frame.
+  const Eigen::Vector3d& accel_bias_mps2() const { return bias_.bias_mps2(); }
   // The map. In the threaded mode, read it only after Finish(): the worker may be adding to it.
   const LidarMapping& mapping() const {
     assert(!(worker_ && worker_->in_flight()) && "the worker may be adding to the map");
@@ -152,6 +157,9 @@ class Loam {
   double last_duration_s_ = 1.0;
   Vector6d partial_ = Vector6d::Zero();                     // latest odometry within the sweep
   Eigen::Vector3d velocity_mps_ = Eigen::Vector3d::Zero();  // at the sweep's start, body frame
+  // How velocity_mps_ would change per m/s^2 more of the bias estimate [s].
+  Eigen::Matrix3d velocity_per_bias_ = Eigen::Matrix3d::Zero();
+  AccelBiasEstimator bias_;
   double partial_t_s_ = 0.0;
   Pose3 T_world_sweep_start_;  // mapping pose of the body at the sweep's start
 

@@ -1,0 +1,43 @@
+#include "slam/accel_bias_estimator.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+namespace nodlab::slam {
+
+AccelBiasEstimator::AccelBiasEstimator(const AccelBiasConfig& config)
+    : config_(config),
+      covariance_(Eigen::Matrix3d::Identity() * config.initial_sigma_mps2 *
+                  config.initial_sigma_mps2) {}
+
+int AccelBiasEstimator::Update(double duration_s, const Eigen::Vector3d& innovation_m,
+                               const Eigen::Matrix3d& innovation_per_bias,
+                               const Eigen::Matrix3d& translation_information) {
+  if (!config_.enabled || duration_s <= 0.0) return 0;
+  covariance_.diagonal().array() +=
+      config_.random_walk_mps2_per_rts * config_.random_walk_mps2_per_rts * duration_s;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(translation_information);
+  // Rows of U: the well-constrained directions; the measurement is U y = U M (b - b^) + n.
+  Eigen::Matrix<double, Eigen::Dynamic, 3> U(3, 3);
+  int used = 0;
+  for (int k = 0; k < 3; ++k) {
+    if (eig.eigenvalues()[k] >= config_.min_information) {
+      U.row(used++) = eig.eigenvectors().col(k).transpose();
+    }
+  }
+  if (used == 0) return 0;
+  const Eigen::MatrixXd H = U.topRows(used) * innovation_per_bias;
+  const Eigen::VectorXd z = U.topRows(used) * innovation_m;
+  const double r = config_.innovation_sigma_m * config_.innovation_sigma_m;
+  const Eigen::MatrixXd S =
+      H * covariance_ * H.transpose() + r * Eigen::MatrixXd::Identity(used, used);
+  const Eigen::MatrixXd K = covariance_ * H.transpose() * S.ldlt().solve(
+                                                              Eigen::MatrixXd::Identity(used, used));
+  bias_mps2_ += K * z;
+  // Joseph form: stays symmetric and positive whatever the rounding.
+  const Eigen::Matrix3d A = Eigen::Matrix3d::Identity() - K * H;
+  covariance_ = A * covariance_ * A.transpose() + r * K * K.transpose();
+  return used;
+}
+
+}  // namespace nodlab::slam
