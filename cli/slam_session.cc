@@ -118,6 +118,7 @@ void SlamSession::Finish(const std::string& out_dir) {
                             {"odometry_degenerate", st.odometry_degenerate},
                             {"odometry_unmatched", st.odometry_unmatched},
                             {"odometry_unconverged", st.odometry_unconverged},
+                            {"odometry_gated", st.odometry_gated},
                             {"mapping_degenerate", st.mapping_degenerate},
                             {"mapping_unregistered", st.mapping_unregistered},
                             {"mapping_unconverged", st.mapping_unconverged},

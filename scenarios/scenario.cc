@@ -78,6 +78,9 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
           "compensator part (i): IMU attitude de-skews rotation within each sweep");
   c->Flag("slam.imu_acceleration", &k.imu.acceleration,
           "compensator part (ii): integrated acceleration removes translational distortion");
+  c->Flag("slam.accel_bias", &k.accel_bias.enabled,
+          "learn the accelerometer's bias where the map sees the motion; remove it from the "
+          "motion prior");
   c->Choice("slam.accel_filter", &s->slam_accel_filter, {"none", "highpass", "notch"},
             "compensator part (iii): accelerometer filter against the reversal vibration");
   c->Number("slam.highpass_cutoff_hz", &k.imu.filter.highpass_cutoff_hz, 0.05, 70.0,
@@ -105,6 +108,9 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
             "an odometry guess this many motion-prior sigmas off is not a mapping start");
   c->Number("slam.motion_sigma_imu_m", &k.motion_sigma_imu_m, 1e-4, 10.0,
             "sigma of the IMU's predicted displacement over a sweep [m]");
+  c->Number("slam.odometry_gate_sigma", &k.odometry_gate_sigma, 0.0, 1e9,
+            "an odometry answer this many motion-prior sigmas off is replaced by the prior "
+            "(0: never)");
   c->Integer("slam.scans_per_odometry", &s->slam_scans_per_odometry, 1, 1000,
              "odometry runs every this many scans, and at each sweep's end");
   c->Flag("slam.threaded_mapping", &k.threaded_mapping,

@@ -33,11 +33,6 @@ std::vector<FeaturePoint> Thin(const std::vector<FeaturePoint>& points, double v
   return kept;
 }
 
-// Whether an odometry guess lies within this many of the prediction's sigmas on every axis.
-bool WithinPrior(const Vector6d& x0, const MotionPrior& prior, double sigmas) {
-  return ((x0 - prior.mean).cwiseAbs().array() < sigmas * prior.sigma.array()).all();
-}
-
 }  // namespace
 
 LidarMapping::LidarMapping(const MappingConfig& config)
@@ -212,12 +207,12 @@ Vector12d LidarMapping::Register(const SweepFeatures& sweep_in, double t0_s, dou
   start_lm.max_iterations = config_.start_iterations;
   // A guess within one sigma of the prediction leads where the prediction would: one start is
   // enough. One beyond guess_gate_sigma is not a start at all.
-  const bool plausible = WithinPrior(x0, prior, config_.guess_gate_sigma);
+  const bool plausible = prior.Admits(x0, config_.guess_gate_sigma);
   MappingReport best_report;
   Vector12d best =
       RegisterFrom(sweep, t0_s, t1_s, T_world_start, plausible ? x0 : prior.mean, prior, map, 1,
                    start_lm, &kept, &best_report, nullptr, config_.start_stride);
-  if (plausible && !WithinPrior(x0, prior, 1.0)) {
+  if (plausible && !prior.Admits(x0, 1.0)) {
     MappingReport other_report;
     const Vector12d other =
         RegisterFrom(sweep, t0_s, t1_s, T_world_start, prior.mean, prior, map, 1, start_lm, &kept,

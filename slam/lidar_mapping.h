@@ -101,6 +101,10 @@ struct MotionPrior {
   // The autopilot's world up at the sweep's start, in the body frame there: when known, the
   // start's tilt is held toward it (MappingConfig::gravity_sigma_rad).
   std::optional<Eigen::Vector3d> up_start_body;
+  // Whether x lies within this many sigmas of the mean on every axis.
+  bool Admits(const Vector6d& x, double sigmas) const {
+    return ((x - mean).cwiseAbs().array() < sigmas * sigma.array()).all();
+  }
 };
 
 struct MappingReport {

@@ -155,6 +155,11 @@ void Loam::RunOdometry(double t_s) {
       Log(t_s, Format("odometry: not converged, last step %.2g", report.lm.last_step));
     }
   }
+  const MotionPrior predicted = Predict(t_s, imu);
+  if (config_.odometry_gate_sigma > 0.0 && !predicted.Admits(x, config_.odometry_gate_sigma)) {
+    ++stats_.odometry_gated;
+    x = predicted.mean;
+  }
   partial_ = x;
   partial_t_s_ = t_s;
   poses_.push_back({t_s, T_world_sweep_start_ * MotionToPose(x)});

@@ -62,6 +62,9 @@ struct SlamConfig {
   double motion_sigma_imu_rad = 0.01;
   double motion_sigma_m = 0.5;
   double motion_sigma_rad = 0.2;
+  // An odometry answer farther than this many of the prediction's sigmas from it, on any axis,
+  // is replaced by the prediction; 0: never.
+  double odometry_gate_sigma = 5.0;
 };
 
 struct PoseEstimate {
@@ -90,6 +93,7 @@ struct SlamStats {
   int odometry_degenerate = 0;   // solved with a direction left to the prior
   int odometry_unmatched = 0;    // too few correspondences: the prior was kept
   int odometry_unconverged = 0;  // the solver was still moving when its iterations ran out
+  int odometry_gated = 0;        // too far from the IMU's prediction: the prediction was kept
   int mapping_degenerate = 0;
   int mapping_unregistered = 0;  // too few correspondences: the odometry pose was kept
   int mapping_unconverged = 0;

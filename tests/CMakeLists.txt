@@ -12,6 +12,7 @@ add_executable(nodlab_tests
   lidar_odometry_test.cc
   lidar_mapping_test.cc
   reversal_vibration_test.cc
+  accel_bias_estimator_test.cc
   accel_filter_test.cc
   atomic_file_test.cc
   config_schema_test.cc

@@ -15,15 +15,16 @@ namespace {
 
 // A body yawing at `rate` and accelerating along world x at `accel`, sampled at 150 Hz: the
 // IMU's attitude and specific force (gravity included).
+// `bias` is added to every specific force, in the body frame, as an accelerometer's would be.
 slam::ImuCompensator Feed(const slam::ImuCompensatorConfig& config, double rate, double accel,
-                          double duration_s) {
+                          double duration_s, const Vector3d& bias = Vector3d::Zero()) {
   slam::ImuCompensator c(config);
   for (int k = 0; k <= static_cast<int>(duration_s * 150); ++k) {
     const double t = k / 150.0;
     sensors::ImuSample s;
     s.t_s = t;
     s.q_world_body = Eigen::AngleAxisd(rate * t, Vector3d::UnitZ());
-    s.accel_mps2 = s.q_world_body.conjugate() * Vector3d(accel, 0, 9.81);
+    s.accel_mps2 = s.q_world_body.conjugate() * Vector3d(accel, 0, 9.81) + bias;
     s.gyro_radps = Vector3d(0, 0, rate);
     c.Add(s);
   }
@@ -186,4 +187,25 @@ TEST_CASE("a sweep that starts just before the IMU's first sample still gets its
   // displacement to the 0.25 m of the half second after it.
   const double expected_m = 0.25 + 2.0 * lead_s * 0.5 + lead_s * lead_s;
   CHECK(sweep.displacement_m.x() == Approx(expected_m).epsilon(1e-6));
+}
+
+TEST_CASE("a body-frame accelerometer bias moves the prior's integrals by B b and C b", "[slam]") {
+  // Yawing at 1 rad/s, the bias turns with the body: B and C must carry that turn. Removing the
+  // bias from the biased stream gives the unbiased stream's integrals.
+  const Vector3d bias(0.04, -0.03, 0.02);
+  const slam::ImuSweep clean = Feed(Unfiltered(), 1.0, 0.5, 3.0).Sweep(1.0, 2.0);
+  const slam::ImuSweep biased = Feed(Unfiltered(), 1.0, 0.5, 3.0, bias).Sweep(1.0, 2.0);
+  CHECK((biased.displacement_m - clean.displacement_m).norm() > 0.02);
+  CHECK((biased.DisplacementWithout(bias) - clean.displacement_m).norm() < 1e-12);
+  CHECK((biased.VelocityChangeWithout(bias) - clean.velocity_change_mps).norm() < 1e-12);
+  // Against the closed forms for a turn about z at w = 1 rad/s over T = 1 s: C = int R(t) dt,
+  // B = int int R. Their x-y blocks: C = [[sin T, cos T - 1], [1 - cos T, sin T]] / w and
+  // B = [[1 - cos T, sin T - T], [T - sin T, 1 - cos T]] / w^2.
+  const double T = 1.0;
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero(), B = Eigen::Matrix3d::Zero();
+  C << std::sin(T), std::cos(T) - 1.0, 0, 1.0 - std::cos(T), std::sin(T), 0, 0, 0, T;
+  B << 1.0 - std::cos(T), std::sin(T) - T, 0, T - std::sin(T), 1.0 - std::cos(T), 0, 0, 0,
+      0.5 * T * T;
+  CHECK((biased.velocity_change_per_bias - C).cwiseAbs().maxCoeff() < 1e-5);
+  CHECK((biased.displacement_per_bias - B).cwiseAbs().maxCoeff() < 1e-5);
 }

@@ -113,3 +113,16 @@ TEST_CASE("LOAM with threaded mapping ends the room-turn mission as accurately",
   CHECK(e.sweeps == Approx(sim.time_s()).margin(2));
   CHECK(e.plane_map_points > 10000u);
 }
+
+// Between sweep ends the poses come from the odometry, against the last sweep only; at 2 m/s its
+// solve sometimes lands in a wrong minimum (measured on this leg without the gate: a pose 0.69 m
+// off, the mapped ones within 0.15 m). An answer far outside the IMU's prediction is replaced by
+// the prediction (SlamConfig::odometry_gate_sigma), so every pose stays near the truth.
+TEST_CASE("no odometry pose of a 2 m/s leg strays far from the truth", "[slam]") {
+  cli::PreparedRun run =
+      cli::PrepareRun(test::SourcePath("scenarios/gates/heldout_atrium.yaml"), {});
+  const FlownEstimate e = FlyWithLoam(run);
+  REQUIRE(run.simulation->status() == sim::FlightStatus::kLanded);
+  INFO("largest error of any pose " << MaxError(e, e.truth) << " m");
+  CHECK(MaxError(e, e.truth) < 0.4);
+}

@@ -1,0 +1,69 @@
+// The accelerometer-bias filter in the loop it serves: each sweep's prior is off by M (b - b^)
+// plus the mapping's scatter, and the filter sees only the directions the map constrains.
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "slam/accel_bias_estimator.h"
+
+using namespace nodlab;
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+namespace {
+
+// Runs `sweeps` one-second sweeps against a true bias, with the innovation a straight sweep's
+// (M = -T^2, slam/accel_bias_estimator.h) plus 5 cm of scatter, and returns the filter.
+slam::AccelBiasEstimator Learn(const slam::AccelBiasConfig& config, const Vector3d& truth,
+                               const Matrix3d& information, int sweeps) {
+  slam::AccelBiasEstimator filter(config);
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> scatter(0.0, 0.05);
+  const Matrix3d M = -Matrix3d::Identity();
+  for (int k = 0; k < sweeps; ++k) {
+    const Vector3d noise(scatter(rng), scatter(rng), scatter(rng));
+    const Vector3d y = M * (truth - filter.bias_mps2()) + noise;
+    filter.Update(1.0, y, M, information);
+  }
+  return filter;
+}
+
+}  // namespace
+
+TEST_CASE("the bias is learnt along the constrained directions and left alone along the others",
+          "[slam]") {
+  const Vector3d truth(0.04, -0.03, 0.05);
+  // A corridor along body x: its walls, floor and ceiling fix y and z, nothing fixes x.
+  const Matrix3d corridor = Vector3d(5.0, 400.0, 300.0).asDiagonal();
+  const slam::AccelBiasEstimator f = Learn({}, truth, corridor, 40);
+  CHECK(f.bias_mps2().x() == 0.0);
+  CHECK(f.bias_mps2().y() == Approx(truth.y()).margin(0.01));
+  CHECK(f.bias_mps2().z() == Approx(truth.z()).margin(0.01));
+  // The unconstrained axis keeps its doubt and gains the random walk; the others shrink.
+  const slam::AccelBiasConfig defaults;
+  CHECK(f.covariance()(0, 0) > defaults.initial_sigma_mps2 * defaults.initial_sigma_mps2);
+  CHECK(f.covariance()(1, 1) < 0.1 * f.covariance()(0, 0));
+
+  // A room fixes every direction.
+  const slam::AccelBiasEstimator room = Learn({}, truth, 500.0 * Matrix3d::Identity(), 40);
+  CHECK((room.bias_mps2() - truth).norm() < 0.015);
+}
+
+TEST_CASE("a direction constrained at a slant is learnt only along it", "[slam]") {
+  const Vector3d n = Vector3d(1.0, 1.0, 0.0).normalized();
+  const Vector3d truth(0.05, -0.05, 0.0);  // orthogonal to n: nothing to learn
+  const slam::AccelBiasEstimator f = Learn({}, truth, 800.0 * n * n.transpose(), 30);
+  CHECK(f.bias_mps2().norm() < 0.01);
+  const Vector3d along(0.03, 0.03, 0.0);
+  const slam::AccelBiasEstimator g = Learn({}, along, 800.0 * n * n.transpose(), 30);
+  CHECK((g.bias_mps2() - along).norm() < 0.01);
+  CHECK(g.bias_mps2().z() == 0.0);
+}
+
+TEST_CASE("a disabled bias filter stays at zero", "[slam]") {
+  slam::AccelBiasConfig off;
+  off.enabled = false;
+  const slam::AccelBiasEstimator f =
+      Learn(off, Vector3d(0.05, 0.05, 0.05), 500.0 * Matrix3d::Identity(), 20);
+  CHECK(f.bias_mps2().isZero());
+}
