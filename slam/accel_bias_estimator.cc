@@ -1,5 +1,7 @@
 #include "slam/accel_bias_estimator.h"
 
+#include <cmath>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
@@ -9,6 +11,26 @@ AccelBiasEstimator::AccelBiasEstimator(const AccelBiasConfig& config)
     : config_(config),
       covariance_(Eigen::Matrix3d::Identity() * config.initial_sigma_mps2 *
                   config.initial_sigma_mps2) {}
+
+// Keeps the directions (rows of U) whose innovation lies within innovation_gate_sigma of what
+// the filter expects from its own doubt and the mapping's scatter.
+int AccelBiasEstimator::KeepConsistent(const Eigen::Vector3d& innovation_m,
+                                       const Eigen::Matrix3d& innovation_per_bias,
+                                       Eigen::Matrix<double, Eigen::Dynamic, 3>* U,
+                                       int used) const {
+  if (config_.innovation_gate_sigma <= 0.0) return used;
+  const double r = config_.innovation_sigma_m * config_.innovation_sigma_m;
+  int kept = 0;
+  for (int k = 0; k < used; ++k) {
+    const Eigen::RowVector3d u = U->row(k);
+    const Eigen::RowVector3d h = u * innovation_per_bias;
+    const double expected = std::sqrt((h * covariance_ * h.transpose()).value() + r);
+    if (std::abs(u.dot(innovation_m)) <= config_.innovation_gate_sigma * expected) {
+      U->row(kept++) = u;
+    }
+  }
+  return kept;
+}
 
 int AccelBiasEstimator::Update(double duration_s, const Eigen::Vector3d& innovation_m,
                                const Eigen::Matrix3d& innovation_per_bias,
@@ -25,6 +47,7 @@ int AccelBiasEstimator::Update(double duration_s, const Eigen::Vector3d& innovat
       U.row(used++) = eig.eigenvectors().col(k).transpose();
     }
   }
+  used = KeepConsistent(innovation_m, innovation_per_bias, &U, used);
   if (used == 0) return 0;
   const Eigen::MatrixXd H = U.topRows(used) * innovation_per_bias;
   const Eigen::VectorXd z = U.topRows(used) * innovation_m;

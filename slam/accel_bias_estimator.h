@@ -31,6 +31,10 @@ struct AccelBiasConfig {
   // Sigma of one sweep's innovation along a constrained direction [m]: the mapping's scatter in
   // this sweep and the one before (the velocity comes from it), about 5 cm each.
   double innovation_sigma_m = 0.1;
+  // A direction whose innovation is farther than this many of its expected sigmas takes no part
+  // (0: all do). The mapping's scatter has tails: just after take-off, with a map of a few
+  // sweeps, single sweeps were 0.3 m off along the flight axis.
+  double innovation_gate_sigma = 3.0;
   // A translation direction takes part when the sweep's close matches constrain it at least this
   // much (the number of plane matches whose normal lies along it, lines counting across theirs).
   // A room gives 200 to 1000; a plain corridor 2 to 30 along its axis.
@@ -54,6 +58,9 @@ class AccelBiasEstimator {
   const Eigen::Matrix3d& covariance() const { return covariance_; }
 
  private:
+  int KeepConsistent(const Eigen::Vector3d& innovation_m, const Eigen::Matrix3d& innovation_per_bias,
+                     Eigen::Matrix<double, Eigen::Dynamic, 3>* U, int used) const;
+
   AccelBiasConfig config_;
   Eigen::Vector3d bias_mps2_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d covariance_;

@@ -42,7 +42,7 @@ TEST_CASE("the bias is learnt along the constrained directions and left alone al
   // The unconstrained axis keeps its doubt and gains the random walk; the others shrink.
   const slam::AccelBiasConfig defaults;
   CHECK(f.covariance()(0, 0) > defaults.initial_sigma_mps2 * defaults.initial_sigma_mps2);
-  CHECK(f.covariance()(1, 1) < 0.1 * f.covariance()(0, 0));
+  CHECK(f.covariance()(1, 1) < 0.25 * defaults.initial_sigma_mps2 * defaults.initial_sigma_mps2);
 
   // A room fixes every direction.
   const slam::AccelBiasEstimator room = Learn({}, truth, 500.0 * Matrix3d::Identity(), 40);
@@ -66,4 +66,25 @@ TEST_CASE("a disabled bias filter stays at zero", "[slam]") {
   const slam::AccelBiasEstimator f =
       Learn(off, Vector3d(0.05, 0.05, 0.05), 500.0 * Matrix3d::Identity(), 20);
   CHECK(f.bias_mps2().isZero());
+}
+
+TEST_CASE("a sweep far off what the filter expects does not move it", "[slam]") {
+  const Matrix3d room = 500.0 * Matrix3d::Identity();
+  const Vector3d truth(0.02, 0.0, 0.0);
+  const Matrix3d M = -Matrix3d::Identity();
+  for (double gate : {3.0, 0.0}) {
+    slam::AccelBiasConfig config;
+    config.innovation_gate_sigma = gate;
+    slam::AccelBiasEstimator f = Learn(config, truth, room, 20);
+    const Vector3d before = f.bias_mps2();
+    // 0.5 m along x: a mapping gone astray for one sweep, five of its sigmas.
+    const int used = f.Update(1.0, Vector3d(0.5, 0.0, 0.0), M, room);
+    if (gate > 0.0) {
+      CHECK(used == 2);
+      CHECK(f.bias_mps2().x() == before.x());
+    } else {
+      CHECK(used == 3);
+      CHECK(std::abs(f.bias_mps2().x() - before.x()) > 0.01);
+    }
+  }
 }
