@@ -25,12 +25,17 @@ struct AccelBiasConfig {
   // autopilot's calibration (about 0.03) and the gravity its tilt error leaks (0.2 degrees:
   // 0.034), combined.
   double initial_sigma_mps2 = 0.05;
-  // How fast the bias may wander [m/s^2/sqrt(s)]: mostly the tilt error's leak, which changes
-  // over seconds; the accelerometer's own bias walks far slower (1.25e-5).
-  double random_walk_mps2_per_rts = 0.003;
-  // Sigma of one sweep's innovation along a constrained direction [m]: the mapping's scatter in
-  // this sweep and the one before (the velocity comes from it), about 5 cm each.
-  double innovation_sigma_m = 0.1;
+  // How fast the bias may wander [m/s^2/sqrt(s)]: the accelerometer's own bias walks at 1.25e-5
+  // (sensors/imu_model.h); this leaves room for a slow thermal drift. The tilt leak is not
+  // tracked: it wanders over seconds (5 s correlation) around zero, and an estimate of it would
+  // be stale by the time a corridor needs it, so it counts as innovation noise instead.
+  double random_walk_mps2_per_rts = 1e-4;
+  // Sigma of one sweep's innovation along a constrained direction [m]. The mapping's scatter:
+  // the innovation is the second difference of the mapped positions (the velocity comes from
+  // the sweep before), 0.10 m along the flight axis on the default mission, 0.03-0.05 across it.
+  // The tilt leak: 0.034 m over a one-second sweep, correlated over five, so it weighs as ten
+  // independent sweeps' worth, 0.11 m. Together 0.15 m.
+  double innovation_sigma_m = 0.15;
   // A direction whose innovation is farther than this many of its expected sigmas takes no part
   // (0: all do). The mapping's scatter has tails: just after take-off, with a map of a few
   // sweeps, single sweeps were 0.3 m off along the flight axis.

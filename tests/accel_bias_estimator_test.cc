@@ -12,7 +12,7 @@ using Eigen::Vector3d;
 
 namespace {
 
-// Runs `sweeps` one-second sweeps against a true bias, with the innovation a straight sweep's
+// Runs `sweeps` one-second sweeps (120: two minutes of flight) against a true bias, with the innovation a straight sweep's
 // (M = -T^2, slam/accel_bias_estimator.h) plus 5 cm of scatter, and returns the filter.
 slam::AccelBiasEstimator Learn(const slam::AccelBiasConfig& config, const Vector3d& truth,
                                const Matrix3d& information, int sweeps) {
@@ -35,7 +35,7 @@ TEST_CASE("the bias is learnt along the constrained directions and left alone al
   const Vector3d truth(0.04, -0.03, 0.05);
   // A corridor along body x: its walls, floor and ceiling fix y and z, nothing fixes x.
   const Matrix3d corridor = Vector3d(5.0, 400.0, 300.0).asDiagonal();
-  const slam::AccelBiasEstimator f = Learn({}, truth, corridor, 40);
+  const slam::AccelBiasEstimator f = Learn({}, truth, corridor, 120);
   CHECK(f.bias_mps2().x() == 0.0);
   CHECK(f.bias_mps2().y() == Approx(truth.y()).margin(0.01));
   CHECK(f.bias_mps2().z() == Approx(truth.z()).margin(0.01));
@@ -45,17 +45,17 @@ TEST_CASE("the bias is learnt along the constrained directions and left alone al
   CHECK(f.covariance()(1, 1) < 0.25 * defaults.initial_sigma_mps2 * defaults.initial_sigma_mps2);
 
   // A room fixes every direction.
-  const slam::AccelBiasEstimator room = Learn({}, truth, 500.0 * Matrix3d::Identity(), 40);
+  const slam::AccelBiasEstimator room = Learn({}, truth, 500.0 * Matrix3d::Identity(), 120);
   CHECK((room.bias_mps2() - truth).norm() < 0.015);
 }
 
 TEST_CASE("a direction constrained at a slant is learnt only along it", "[slam]") {
   const Vector3d n = Vector3d(1.0, 1.0, 0.0).normalized();
   const Vector3d truth(0.05, -0.05, 0.0);  // orthogonal to n: nothing to learn
-  const slam::AccelBiasEstimator f = Learn({}, truth, 800.0 * n * n.transpose(), 30);
+  const slam::AccelBiasEstimator f = Learn({}, truth, 800.0 * n * n.transpose(), 120);
   CHECK(f.bias_mps2().norm() < 0.01);
   const Vector3d along(0.03, 0.03, 0.0);
-  const slam::AccelBiasEstimator g = Learn({}, along, 800.0 * n * n.transpose(), 30);
+  const slam::AccelBiasEstimator g = Learn({}, along, 800.0 * n * n.transpose(), 120);
   CHECK((g.bias_mps2() - along).norm() < 0.01);
   CHECK(g.bias_mps2().z() == 0.0);
 }
@@ -77,8 +77,8 @@ TEST_CASE("a sweep far off what the filter expects does not move it", "[slam]") 
     config.innovation_gate_sigma = gate;
     slam::AccelBiasEstimator f = Learn(config, truth, room, 20);
     const Vector3d before = f.bias_mps2();
-    // 0.5 m along x: a mapping gone astray for one sweep, five of its sigmas.
-    const int used = f.Update(1.0, Vector3d(0.5, 0.0, 0.0), M, room);
+    // 0.8 m along x: a mapping gone astray for one sweep, five of its sigmas.
+    const int used = f.Update(1.0, Vector3d(0.8, 0.0, 0.0), M, room);
     if (gate > 0.0) {
       CHECK(used == 2);
       CHECK(f.bias_mps2().x() == before.x());
