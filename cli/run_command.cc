@@ -201,12 +201,12 @@ int RunScenario(const RunOptions& options) {
   if (slam) {
     const slam::SlamStats& ss = slam->loam().stats();
     std::printf(
-        "  SLAM: %d sweeps, %d degenerate or unmatched registrations, %d unconverged solves "
-        "(slam.json)\n",
+        "  SLAM: %d sweeps, %d degenerate or unmatched registrations, %d unconverged solves, "
+        "%d odometry answers replaced by the IMU's prediction (slam.json)\n",
         ss.sweeps,
         ss.odometry_degenerate + ss.odometry_unmatched + ss.mapping_degenerate +
             ss.mapping_unregistered,
-        ss.odometry_unconverged + ss.mapping_unconverged);
+        ss.odometry_unconverged + ss.mapping_unconverged, ss.odometry_gated);
   }
   PrintScore(scored, why_unscored);
   std::printf(

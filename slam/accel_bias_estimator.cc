@@ -54,8 +54,8 @@ int AccelBiasEstimator::Update(double duration_s, const Eigen::Vector3d& innovat
   const double r = config_.innovation_sigma_m * config_.innovation_sigma_m;
   const Eigen::MatrixXd S =
       H * covariance_ * H.transpose() + r * Eigen::MatrixXd::Identity(used, used);
-  const Eigen::MatrixXd K = covariance_ * H.transpose() * S.ldlt().solve(
-                                                              Eigen::MatrixXd::Identity(used, used));
+  const Eigen::MatrixXd K =
+      covariance_ * H.transpose() * S.ldlt().solve(Eigen::MatrixXd::Identity(used, used));
   bias_mps2_ += K * z;
   // Joseph form: stays symmetric and positive whatever the rounding.
   const Eigen::Matrix3d A = Eigen::Matrix3d::Identity() - K * H;

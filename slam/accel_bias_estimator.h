@@ -63,7 +63,8 @@ class AccelBiasEstimator {
   const Eigen::Matrix3d& covariance() const { return covariance_; }
 
  private:
-  int KeepConsistent(const Eigen::Vector3d& innovation_m, const Eigen::Matrix3d& innovation_per_bias,
+  int KeepConsistent(const Eigen::Vector3d& innovation_m,
+                     const Eigen::Matrix3d& innovation_per_bias,
                      Eigen::Matrix<double, Eigen::Dynamic, 3>* U, int used) const;
 
   AccelBiasConfig config_;

@@ -273,8 +273,9 @@ Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, double t0_s, do
     if (std::abs(SweepResidual(c, ex, nullptr)) >= 0.05) continue;
     ++r.close_matches;
     const Eigen::Matrix3d along = c.axis * c.axis.transpose();
-    r.translation_information +=
-        c.kind == Correspondence::Kind::kPlane ? along : Eigen::Matrix3d(Eigen::Matrix3d::Identity() - along);
+    r.translation_information += c.kind == Correspondence::Kind::kPlane
+                                     ? along
+                                     : Eigen::Matrix3d(Eigen::Matrix3d::Identity() - along);
   }
   if (report) *report = r;
   return ex;

@@ -104,9 +104,8 @@ MotionPrior Loam::Predict(double t1_s, const ImuSweep& imu) const {
   prior.mean.head<3>() = with_imu && config_.imu.orientation
                              ? Vector6d(PoseToMotion(imu.end_motion())).head<3>()
                              : Eigen::Vector3d(last_motion_.head<3>() * T / last_duration_s_);
-  prior.mean.tail<3>() =
-      velocity_mps_ * T +
-      (with_imu ? imu.DisplacementWithout(bias_.bias_mps2()) : Eigen::Vector3d::Zero());
+  prior.mean.tail<3>() = velocity_mps_ * T + (with_imu ? imu.DisplacementWithout(bias_.bias_mps2())
+                                                       : Eigen::Vector3d::Zero());
   const double rad =
       with_imu && config_.imu.orientation ? config_.motion_sigma_imu_rad : config_.motion_sigma_rad;
   const double m = with_imu ? config_.motion_sigma_imu_m : config_.motion_sigma_m;
@@ -158,6 +157,8 @@ void Loam::RunOdometry(double t_s) {
   const MotionPrior predicted = Predict(t_s, imu);
   if (config_.odometry_gate_sigma > 0.0 && !predicted.Admits(x, config_.odometry_gate_sigma)) {
     ++stats_.odometry_gated;
+    Log(t_s, Format("odometry: %.2f m from the IMU's prediction, prediction kept",
+                    (x.tail<3>() - predicted.mean.tail<3>()).norm()));
     x = predicted.mean;
   }
   partial_ = x;

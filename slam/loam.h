@@ -24,10 +24,10 @@
 #include <vector>
 
 #include "sensors/sensor_types.h"
+#include "slam/accel_bias_estimator.h"
 #include "slam/feature_extractor.h"
 #include "slam/frames.h"
 #include "slam/imu_compensator.h"
-#include "slam/accel_bias_estimator.h"
 #include "slam/lidar_mapping.h"
 #include "slam/lidar_odometry.h"
 #include "slam/mapping_job.h"

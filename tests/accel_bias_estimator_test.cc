@@ -12,8 +12,9 @@ using Eigen::Vector3d;
 
 namespace {
 
-// Runs `sweeps` one-second sweeps (120: two minutes of flight) against a true bias, with the innovation a straight sweep's
-// (M = -T^2, slam/accel_bias_estimator.h) plus 5 cm of scatter, and returns the filter.
+// Runs `sweeps` one-second sweeps (120: two minutes of flight) against a true bias, with the
+// innovation a straight sweep's (M = -T^2, slam/accel_bias_estimator.h) plus 5 cm of scatter, and
+// returns the filter.
 slam::AccelBiasEstimator Learn(const slam::AccelBiasConfig& config, const Vector3d& truth,
                                const Matrix3d& information, int sweeps) {
   slam::AccelBiasEstimator filter(config);
