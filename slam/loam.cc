@@ -157,8 +157,9 @@ void Loam::RunOdometry(double t_s) {
   const MotionPrior predicted = Predict(t_s, imu);
   if (config_.odometry_gate_sigma > 0.0 && !predicted.Admits(x, config_.odometry_gate_sigma)) {
     ++stats_.odometry_gated;
-    Log(t_s, Format("odometry: %.2f m from the IMU's prediction, prediction kept",
-                    (x.tail<3>() - predicted.mean.tail<3>()).norm()));
+    Log(t_s, Format("odometry: %.2f m, %.3f rad off the prediction, prediction kept",
+                    (x.tail<3>() - predicted.mean.tail<3>()).norm(),
+                    (x.head<3>() - predicted.mean.head<3>()).norm()));
     x = predicted.mean;
   }
   partial_ = x;
