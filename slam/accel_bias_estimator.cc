@@ -1,14 +1,33 @@
 #include "slam/accel_bias_estimator.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 namespace nodlab::slam {
 
+namespace {
+
+const AccelBiasConfig& Checked(const AccelBiasConfig& c) {
+  const auto require = [](bool ok, const char* field, const char* rule) {
+    if (!ok)
+      throw std::invalid_argument(std::string("AccelBiasConfig::") + field + " must be " + rule);
+  };
+  require(c.initial_sigma_mps2 > 0.0, "initial_sigma_mps2", "> 0");
+  require(c.random_walk_mps2_per_rts >= 0.0, "random_walk_mps2_per_rts", ">= 0");
+  require(c.innovation_sigma_m > 0.0, "innovation_sigma_m", "> 0");
+  require(c.innovation_gate_sigma >= 0.0, "innovation_gate_sigma", ">= 0");
+  require(c.min_information >= 0.0, "min_information", ">= 0");
+  return c;
+}
+
+}  // namespace
+
 AccelBiasEstimator::AccelBiasEstimator(const AccelBiasConfig& config)
-    : config_(config),
+    : config_(Checked(config)),
       covariance_(Eigen::Matrix3d::Identity() * config.initial_sigma_mps2 *
                   config.initial_sigma_mps2) {}
 

@@ -48,6 +48,8 @@ struct AccelBiasConfig {
 
 class AccelBiasEstimator {
  public:
+  // Throws std::invalid_argument, naming the field, for a sigma <= 0 or a walk, gate or
+  // information threshold < 0.
   explicit AccelBiasEstimator(const AccelBiasConfig& config);
 
   // One mapped sweep of duration_s: the innovation y [m] and its sensitivity M (both in the body

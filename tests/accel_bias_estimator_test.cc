@@ -89,3 +89,12 @@ TEST_CASE("a sweep far off what the filter expects does not move it", "[slam]") 
     }
   }
 }
+
+TEST_CASE("a bias filter configured with a sigma of zero is refused, naming the field", "[slam]") {
+  slam::AccelBiasConfig bad;
+  bad.innovation_sigma_m = 0.0;
+  CHECK_THROWS_WITH(slam::AccelBiasEstimator(bad), Catch::Contains("innovation_sigma_m"));
+  bad = {};
+  bad.random_walk_mps2_per_rts = -1.0;
+  CHECK_THROWS_WITH(slam::AccelBiasEstimator(bad), Catch::Contains("random_walk_mps2_per_rts"));
+}
