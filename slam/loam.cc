@@ -85,7 +85,7 @@ ImuSweep Loam::ImuFor(double t0_s, double t1_s) const {
 }
 
 // Within a sweep, the latest odometry extrapolated; at its start, the motion prediction.
-Vector6d Loam::Guess(double t_s, const ImuSweep& imu) const {
+Vector6d Loam::Guess(double t_s, const ImuSweep& imu, const MotionPrior& predicted) const {
   if (partial_t_s_ > sweep_t0_s_) {
     Vector6d x = partial_ * (t_s - sweep_t0_s_) / (partial_t_s_ - sweep_t0_s_);
     if (imu.active() && config_.imu.orientation) {
@@ -93,7 +93,7 @@ Vector6d Loam::Guess(double t_s, const ImuSweep& imu) const {
     }
     return x;
   }
-  return Predict(t_s, imu).mean;
+  return predicted.mean;
 }
 
 // The sweep's motion from the velocity it started with, plus what the IMU measured over it.
@@ -134,7 +134,8 @@ void Loam::RunOdometry(double t_s) {
   const StageScope scope(observer_, SlamStage::kOdometry);
   const ImuSweep imu = ImuFor(sweep_t0_s_, t_s);
   OdometryReport report;
-  const Vector6d guess = Guess(t_s, imu);
+  const MotionPrior predicted = Predict(t_s, imu);
+  const Vector6d guess = Guess(t_s, imu, predicted);
   Vector6d x = odometry_.Estimate(Deskew(sweep_, imu, DeskewFor::kOdometry), sweep_t0_s_, t_s,
                                   guess, &report);
   ++stats_.odometry_runs;
@@ -154,7 +155,6 @@ void Loam::RunOdometry(double t_s) {
       Log(t_s, Format("odometry: not converged, last step %.2g", report.lm.last_step));
     }
   }
-  const MotionPrior predicted = Predict(t_s, imu);
   if (config_.odometry_gate_sigma > 0.0 && !predicted.Admits(x, config_.odometry_gate_sigma)) {
     ++stats_.odometry_gated;
     Log(t_s, Format("odometry: %.2f m, %.3f rad off the prediction, prediction kept",
