@@ -32,13 +32,12 @@ AccelBiasEstimator::AccelBiasEstimator(const AccelBiasConfig& config)
                   config.initial_sigma_mps2) {}
 
 // Keeps the directions (rows of U) whose innovation lies within innovation_gate_sigma of what
-// the filter expects from its own doubt and the mapping's scatter.
+// the filter expects from its own doubt and the innovation's variance r.
 int AccelBiasEstimator::KeepConsistent(const Eigen::Vector3d& innovation_m,
-                                       const Eigen::Matrix3d& innovation_per_bias,
+                                       const Eigen::Matrix3d& innovation_per_bias, double r,
                                        Eigen::Matrix<double, Eigen::Dynamic, 3>* U,
                                        int used) const {
   if (config_.innovation_gate_sigma <= 0.0) return used;
-  const double r = config_.innovation_sigma_m * config_.innovation_sigma_m;
   int kept = 0;
   for (int k = 0; k < used; ++k) {
     const Eigen::RowVector3d u = U->row(k);
@@ -66,11 +65,11 @@ int AccelBiasEstimator::Update(double duration_s, const Eigen::Vector3d& innovat
       U.row(used++) = eig.eigenvectors().col(k).transpose();
     }
   }
-  used = KeepConsistent(innovation_m, innovation_per_bias, &U, used);
+  const double r = config_.innovation_sigma_m * config_.innovation_sigma_m;
+  used = KeepConsistent(innovation_m, innovation_per_bias, r, &U, used);
   if (used == 0) return 0;
   const Eigen::MatrixXd H = U.topRows(used) * innovation_per_bias;
   const Eigen::VectorXd z = U.topRows(used) * innovation_m;
-  const double r = config_.innovation_sigma_m * config_.innovation_sigma_m;
   const Eigen::MatrixXd S =
       H * covariance_ * H.transpose() + r * Eigen::MatrixXd::Identity(used, used);
   const Eigen::MatrixXd K =

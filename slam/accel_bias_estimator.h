@@ -10,9 +10,11 @@
 // sweep gives an innovation y = x - m: the mapped translation x minus the prior's m, which used
 // the estimate b^. Linearly, y = M (b - b^) + noise, with M = dm/db^ (the prior's sensitivity to
 // the estimate, through the sweep's own integration and the velocity carried from the sweep
-// before). Only directions the map constrains well enough take part (their share of close
-// matches, MappingReport::translation_information): along a degenerate one the mapping kept the
-// prior, so y there says nothing about b.
+// before). For sweeps of length T without rotation M = -T^2: the sweep's own displacement takes
+// T^2/2 of the bias, and the velocity carried from the sweep before another T/2 over T. Only
+// directions the map constrains well enough take part (their share of close matches,
+// MappingReport::translation_information): along a degenerate one the mapping kept the prior,
+// so y there says nothing about b.
 #pragma once
 
 #include <Eigen/Core>
@@ -66,7 +68,7 @@ class AccelBiasEstimator {
 
  private:
   int KeepConsistent(const Eigen::Vector3d& innovation_m,
-                     const Eigen::Matrix3d& innovation_per_bias,
+                     const Eigen::Matrix3d& innovation_per_bias, double r,
                      Eigen::Matrix<double, Eigen::Dynamic, 3>* U, int used) const;
 
   AccelBiasConfig config_;
