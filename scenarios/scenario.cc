@@ -78,7 +78,7 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
           "compensator part (i): IMU attitude de-skews rotation within each sweep");
   c->Flag("slam.imu_acceleration", &k.imu.acceleration,
           "compensator part (ii): integrated acceleration removes translational distortion");
-  c->Flag("slam.accel_bias", &k.velocity.estimate_bias,
+  c->Flag("slam.accel_bias", &k.accel_bias.enabled,
           "learn the accelerometer's bias where the map sees the motion; remove it from the "
           "motion prior");
   c->Choice("slam.accel_filter", &s->slam_accel_filter, {"none", "highpass", "notch"},

@@ -4,6 +4,7 @@
 find_package(nanoflann REQUIRED)
 find_package(Threads REQUIRED)
 add_library(nodlab_slam
+  accel_bias_estimator.cc
   accel_filter.cc
   feature_extractor.cc
   imu_compensator.cc
@@ -19,7 +20,6 @@ add_library(nodlab_slam
   servo_track.cc
   sweep_assembler.cc
   sweep_detector.cc
-  velocity_filter.cc
   voxel_map.cc
 )
 nodlab_target_options(nodlab_slam)

@@ -21,8 +21,7 @@ Loam::Loam(const SlamConfig& config, const sensors::LidarMount& mount,
       imu_(config.imu),
       odometry_(config.odometry),
       mapping_(config.mapping),
-      velocity_filter_(config.velocity, T_world_body_start.translation()),
-      velocity_filter_before_(velocity_filter_),
+      bias_(config.accel_bias),
       T_world_sweep_start_(T_world_body_start),
       worker_(config.threaded_mapping ? std::make_unique<MappingWorker>(mapping_) : nullptr) {}
 
@@ -105,9 +104,8 @@ MotionPrior Loam::Predict(double t1_s, const ImuSweep& imu) const {
   prior.mean.head<3>() = with_imu && config_.imu.orientation
                              ? Vector6d(PoseToMotion(imu.end_motion())).head<3>()
                              : Eigen::Vector3d(last_motion_.head<3>() * T / last_duration_s_);
-  prior.mean.tail<3>() =
-      velocity_mps_ * T + (with_imu ? imu.DisplacementWithout(velocity_filter_.accel_error_mps2())
-                                    : Eigen::Vector3d::Zero());
+  prior.mean.tail<3>() = velocity_mps_ * T + (with_imu ? imu.DisplacementWithout(bias_.bias_mps2())
+                                                       : Eigen::Vector3d::Zero());
   const double rad =
       with_imu && config_.imu.orientation ? config_.motion_sigma_imu_rad : config_.motion_sigma_rad;
   const double m = with_imu ? config_.motion_sigma_imu_m : config_.motion_sigma_m;
@@ -115,22 +113,20 @@ MotionPrior Loam::Predict(double t1_s, const ImuSweep& imu) const {
   return prior;
 }
 
-// The velocity at the sweep's end, in the body frame there: filtered from the mapped end
-// position (report; null: not mapped yet) and the IMU, or without the IMU the sweep's mean.
-void Loam::CarryVelocity(const MappingJob& job, const Pose3& T_world_start,
-                         const Pose3& T_world_end, const MappingReport* report) {
-  const double T = job.t1_s - job.t0_s;
-  if (!job.imu.active()) {
-    const Eigen::Vector3d v_world = (T_world_end.translation() - T_world_start.translation()) / T;
-    velocity_filter_.Restart(T_world_end.translation(), v_world);
+// The velocity at the sweep's end, in the body frame there: the sweep's start velocity (what the
+// mapped motion implies, given the IMU's share) plus the IMU's velocity change.
+void Loam::CarryVelocity(const Vector6d& x, double duration_s, const ImuSweep& imu) {
+  const Eigen::Matrix3d R_start_end = MotionToPose(x).linear();
+  if (imu.active()) {
+    const Eigen::Vector3d& b = bias_.bias_mps2();
+    const Eigen::Vector3d v0 = (x.tail<3>() - imu.DisplacementWithout(b)) / duration_s;
+    velocity_mps_ = R_start_end.transpose() * (v0 + imu.VelocityChangeWithout(b));
+    velocity_per_bias_ = R_start_end.transpose() *
+                         (imu.displacement_per_bias / duration_s - imu.velocity_change_per_bias);
   } else {
-    velocity_filter_.Predict(T, T_world_start.linear(), job.imu);
-    if (report && report->registered && stats_.sweeps > 1) {
-      velocity_filter_.Update(T_world_end.translation(), T_world_start.linear(),
-                              report->translation_information);
-    }
+    velocity_mps_ = R_start_end.transpose() * (x.tail<3>() / duration_s);
+    velocity_per_bias_.setZero();
   }
-  velocity_mps_ = velocity_filter_.VelocityInBody(T_world_end.linear());
 }
 
 void Loam::RunOdometry(double t_s) {
@@ -206,7 +202,11 @@ MappingJob Loam::PrepareMapping(double t1_s, const ImuSweep& imu) const {
   job.t1_s = t1_s;
   job.T_world_start = T_world_sweep_start_;
   job.prior = Predict(t1_s, imu);
-  if (imu.active()) job.prior.up_start_body = imu.up_start_body;
+  job.prior_per_bias = (t1_s - sweep_t0_s_) * velocity_per_bias_;
+  if (imu.active()) {
+    job.prior.up_start_body = imu.up_start_body;
+    job.prior_per_bias -= imu.displacement_per_bias;
+  }
   job.guess = odometry_.has_reference() ? partial_ : job.prior.mean;
   job.deskewed = Deskew(sweep_, imu, DeskewFor::kMapping);
   job.imu = imu;
@@ -218,8 +218,7 @@ void Loam::StartProvisionally(const MappingJob& job) {
   const Pose3 T_end = job.T_world_start * MotionToPose(job.guess);
   odometry_.SetReference(ProjectToEnd(job.deskewed, job.t0_s, job.t1_s, job.guess));
   EndSweepPose(job.t1_s, T_end);
-  velocity_filter_before_ = velocity_filter_;
-  CarryVelocity(job, job.T_world_start, T_end, nullptr);
+  CarryVelocity(job.guess, job.t1_s - job.t0_s, job.imu);
   last_motion_ = job.guess;
   last_duration_s_ = job.t1_s - job.t0_s;
   T_world_sweep_start_ = T_end;
@@ -251,9 +250,14 @@ void Loam::TakeMapping(const MappingJob& job) {
       Log(job.t1_s, Format("mapping: not converged, last step %.2g", report.lm.last_step));
     }
   }
+  // What the prior missed, where the map saw it, teaches the bias, before the velocity that the
+  // next prior starts from is carried with it.
+  if (report.registered && stats_.sweeps > 1 && job.imu.active()) {
+    bias_.Update(job.t1_s - job.t0_s, x.tail<3>() - job.prior.mean.tail<3>(), job.prior_per_bias,
+                 report.translation_information);
+  }
   // The next sweep starts where this one ended, in the body frame at t1.
-  if (worker_) velocity_filter_ = velocity_filter_before_;
-  CarryVelocity(job, job.T_world_start * MotionToPose(job.ex.head<6>()), job.T_world_end, &report);
+  CarryVelocity(x, job.t1_s - job.t0_s, job.imu);
   last_motion_ = x;
   last_duration_s_ = job.t1_s - job.t0_s;
   T_world_sweep_start_ = job.T_world_end;

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "sensors/sensor_types.h"
+#include "slam/accel_bias_estimator.h"
 #include "slam/feature_extractor.h"
 #include "slam/frames.h"
 #include "slam/imu_compensator.h"
@@ -33,7 +34,6 @@
 #include "slam/mapping_worker.h"
 #include "slam/stage_observer.h"
 #include "slam/sweep_assembler.h"
-#include "slam/velocity_filter.h"
 
 namespace nodlab::slam {
 
@@ -44,9 +44,8 @@ struct SlamConfig {
   OdometryConfig odometry;
   MappingConfig mapping;
   ImuCompensatorConfig imu;
-  // The velocity and the accelerometer's errors, filtered from the mapped positions: what the
-  // motion prior starts from.
-  VelocityFilterConfig velocity;
+  // The accelerometer's bias, learnt where the map sees the motion and removed from the prior.
+  AccelBiasConfig accel_bias;
   // Use the IMU compensator at all; false is LOAM alone (constant-velocity de-skew).
   bool use_imu = true;
   // Odometry runs every this many scan lines (10 = 4 Hz at 40 scans/s), and at each sweep's end.
@@ -122,7 +121,7 @@ class Loam {
   const std::vector<SlamEvent>& events() const { return events_; }
   const SlamStats& stats() const { return stats_; }
   // The accelerometer bias the prior removes [m/s^2], body frame.
-  Eigen::Vector3d accel_bias_mps2() const { return velocity_filter_.bias_mps2(); }
+  const Eigen::Vector3d& accel_bias_mps2() const { return bias_.bias_mps2(); }
   // The map. In the threaded mode, read it only after Finish(): the worker may be adding to it.
   const LidarMapping& mapping() const {
     assert(!(worker_ && worker_->in_flight()) && "the worker may be adding to the map");
@@ -143,8 +142,7 @@ class Loam {
   ImuSweep ImuFor(double t0_s, double t1_s) const;
   Vector6d Guess(double t_s, const ImuSweep& imu, const MotionPrior& predicted) const;
   MotionPrior Predict(double t1_s, const ImuSweep& imu) const;
-  void CarryVelocity(const MappingJob& job, const Pose3& T_world_start, const Pose3& T_world_end,
-                     const MappingReport* report);
+  void CarryVelocity(const Vector6d& x, double duration_s, const ImuSweep& imu);
   void Log(double t_s, const std::string& what) { events_.push_back({t_s, what}); }
 
   SlamConfig config_;
@@ -163,8 +161,9 @@ class Loam {
   double last_duration_s_ = 1.0;
   Vector6d partial_ = Vector6d::Zero();                     // latest odometry within the sweep
   Eigen::Vector3d velocity_mps_ = Eigen::Vector3d::Zero();  // at the sweep's start, body frame
-  // At the sweep's start; in the threaded mode, as it was before the sweep in flight.
-  VelocityFilter velocity_filter_, velocity_filter_before_;
+  // How velocity_mps_ would change per m/s^2 more of the bias estimate [s].
+  Eigen::Matrix3d velocity_per_bias_ = Eigen::Matrix3d::Zero();
+  AccelBiasEstimator bias_;
   double partial_t_s_ = 0.0;
   Pose3 T_world_sweep_start_;  // mapping pose of the body at the sweep's start
 

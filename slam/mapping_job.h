@@ -18,6 +18,8 @@ struct MappingJob {
   Pose3 T_world_start = Pose3::Identity();
   Vector6d guess = Vector6d::Zero();
   MotionPrior prior;
+  // How the prior's translation would change per m/s^2 more of the bias estimate [s^2].
+  Eigen::Matrix3d prior_per_bias = Eigen::Matrix3d::Zero();
   ImuSweep imu;
   // Found.
   Vector12d ex = Vector12d::Zero();  // start correction e, then motion x

@@ -12,6 +12,7 @@ add_executable(nodlab_tests
   lidar_odometry_test.cc
   lidar_mapping_test.cc
   reversal_vibration_test.cc
+  accel_bias_estimator_test.cc
   accel_filter_test.cc
   atomic_file_test.cc
   config_schema_test.cc
@@ -19,7 +20,6 @@ add_executable(nodlab_tests
   flight_test.cc
   gnuplot_figure_test.cc
   imu_compensator_test.cc
-  velocity_filter_test.cc
   imu_model_test.cc
   kd_tree_test.cc
   local_map_test.cc
