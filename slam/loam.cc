@@ -164,7 +164,15 @@ void Loam::RunOdometry(double t_s) {
   }
   partial_ = x;
   partial_t_s_ = t_s;
-  poses_.push_back({t_s, T_world_sweep_start_ * MotionToPose(x)});
+  // The pose put out turns as the IMU says since the sweep's start: the odometry solves rotation
+  // from a partial sweep against the one before (its poses' tilt scattered 0.5-0.65 degrees RMS
+  // on the default mission), while the gyro holds it to 0.1-0.2 degrees over a sweep. Only the
+  // output: the position, and the motion handed on to the mapping, stay the odometry's.
+  Vector6d out = x;
+  if (imu.active() && config_.imu.orientation) {
+    out.head<3>() = PoseToMotion(imu.end_motion()).head<3>();
+  }
+  poses_.push_back({t_s, T_world_sweep_start_ * MotionToPose(out)});
 }
 
 // The sweep's end pose replaces the odometry's pose at (or after) that instant.

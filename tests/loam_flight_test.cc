@@ -2,6 +2,7 @@
 // sensors with every error switched on: the room-turn mission (sharp 90-180 degree turns at
 // 1 rad/s in a 7 m x 6 m room) and the default indoor loop against the paper's 1% drift.
 #include <algorithm>
+#include <cmath>
 #include <utility>
 #include <vector>
 
@@ -21,6 +22,7 @@ struct FlownEstimate {
   int sweeps = 0;
   size_t plane_map_points = 0;
   std::vector<std::pair<double, Eigen::Vector3d>> truth;  // body position at every physics step
+  std::vector<Eigen::Quaterniond> truth_q;                // and its attitude, world from body
 };
 
 // Flies the mission with the sensors and LOAM attached, as `nodlab run` does.
@@ -43,6 +45,7 @@ FlownEstimate FlyWithLoam(cli::PreparedRun& run, bool threaded_mapping = false) 
     for (const auto& x : s.scans) loam.AddScan(x);
     for (const auto& p : loam.TakePoses()) e.poses.push_back(p);
     e.truth.emplace_back(sim.time_s(), sim.body_pose().p_world_m);
+    e.truth_q.push_back(sim.body_pose().q_world_body);
   }
   loam.Finish();
   for (const auto& p : loam.TakePoses()) e.poses.push_back(p);
@@ -66,6 +69,24 @@ double MaxError(const FlownEstimate& e,
   return worst;
 }
 
+// RMS over all poses of the angle between the estimated and the true body z axis [deg]: the tilt
+// error, which gravity removal and the map's level both feel.
+double TiltErrorRmsDeg(const FlownEstimate& e) {
+  double sum = 0.0;
+  size_t j = 1;
+  for (const slam::PoseEstimate& p : e.poses) {
+    while (j + 1 < e.truth.size() && e.truth[j].first < p.t_s) ++j;
+    const double t0 = e.truth[j - 1].first, t1 = e.truth[j].first;
+    const double s = std::clamp((p.t_s - t0) / (t1 - t0), 0.0, 1.0);
+    const Eigen::Vector3d up_true =
+        e.truth_q[j - 1].slerp(s, e.truth_q[j]) * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d up = p.T_world_body.linear() * Eigen::Vector3d::UnitZ();
+    const double angle = std::atan2(up.cross(up_true).norm(), up.dot(up_true));
+    sum += angle * angle;
+  }
+  return std::sqrt(sum / static_cast<double>(e.poses.size())) * 180.0 / M_PI;
+}
+
 double EndError(const FlownEstimate& e, const sim::Simulation& sim) {
   return (e.poses.back().T_world_body.translation() - sim.body_pose().p_world_m).norm();
 }
@@ -82,6 +103,10 @@ TEST_CASE("LOAM ends the room-turn mission within 0.6 m of the truth", "[slam]")
   CHECK(EndError(e, sim) < 0.6);
   INFO("largest error of any pose " << MaxError(e, e.truth) << " m");
   CHECK(MaxError(e, e.truth) < 0.8);
+  // Three poses in four come from the odometry between sweep ends; they turn as the IMU says
+  // (measured 0.26 degrees RMS over all poses; 0.63 with the odometry's own rotation).
+  INFO("tilt error " << TiltErrorRmsDeg(e) << " deg RMS");
+  CHECK(TiltErrorRmsDeg(e) < 0.4);
   // Poses go forward in time, one sweep per half-nod.
   for (size_t k = 1; k < e.poses.size(); ++k) CHECK(e.poses[k].t_s > e.poses[k - 1].t_s);
   CHECK(e.sweeps == Approx(sim.time_s()).margin(2));
