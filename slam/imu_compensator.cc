@@ -48,6 +48,18 @@ Pose3 ImuSweep::DeviationAt(double t_s) const {
   return D;
 }
 
+namespace {
+
+// One step of dt of a quantity that varies linearly from `before` to `now`: its integral into
+// `once` and its double integral into `twice`, exactly.
+template <typename Value>
+void IntegrateTwice(const Value& before, const Value& now, double dt, Value* twice, Value* once) {
+  *twice += *once * dt + (before / 3.0 + now / 6.0) * dt * dt;
+  *once += 0.5 * (before + now) * dt;
+}
+
+}  // namespace
+
 ImuCompensator::ImuCompensator(const ImuCompensatorConfig& config)
     : config_(config), filter_(config.filter) {}
 
@@ -109,12 +121,9 @@ ImuSweep ImuCompensator::Sweep(double t0_s, double t1_s) const {
     const Eigen::Matrix3d R = q_rel.toRotationMatrix();
     if (k > 0) {
       const double dt = times[k] - times[k - 1];
-      p += v * dt + (a_prev / 3.0 + a / 6.0) * dt * dt;  // exact for linear acceleration
-      v += 0.5 * (a_prev + a) * dt;
-      raw_p += raw_v * dt + (raw_prev / 3.0 + raw / 6.0) * dt * dt;
-      raw_v += 0.5 * (raw_prev + raw) * dt;
-      B += C * dt + (R_prev / 3.0 + R / 6.0) * dt * dt;
-      C += 0.5 * (R_prev + R) * dt;
+      IntegrateTwice(a_prev, a, dt, &p, &v);
+      IntegrateTwice(raw_prev, raw, dt, &raw_p, &raw_v);
+      IntegrateTwice(R_prev, R, dt, &B, &C);
     }
     a_prev = a;
     raw_prev = raw;
