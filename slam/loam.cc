@@ -129,6 +129,19 @@ void Loam::CarryVelocity(const Vector6d& x, double duration_s, const ImuSweep& i
   }
 }
 
+// The odometry's motion as put out: turned as the IMU says since the sweep's start. The odometry
+// solves rotation from a partial sweep against the one before (its poses' tilt scattered
+// 0.5-0.65 degrees RMS on the default mission), while the gyro holds it to 0.1-0.2 degrees over
+// a sweep. Only the output: the position, and the motion handed on to the mapping, stay the
+// odometry's.
+Vector6d Loam::OutputMotion(const Vector6d& x, const ImuSweep& imu) const {
+  Vector6d out = x;
+  if (imu.active() && config_.imu.orientation) {
+    out.head<3>() = PoseToMotion(imu.end_motion()).head<3>();
+  }
+  return out;
+}
+
 void Loam::RunOdometry(double t_s) {
   if (!odometry_.has_reference() || t_s <= sweep_t0_s_) return;
   const StageScope scope(observer_, SlamStage::kOdometry);
@@ -164,15 +177,7 @@ void Loam::RunOdometry(double t_s) {
   }
   partial_ = x;
   partial_t_s_ = t_s;
-  // The pose put out turns as the IMU says since the sweep's start: the odometry solves rotation
-  // from a partial sweep against the one before (its poses' tilt scattered 0.5-0.65 degrees RMS
-  // on the default mission), while the gyro holds it to 0.1-0.2 degrees over a sweep. Only the
-  // output: the position, and the motion handed on to the mapping, stay the odometry's.
-  Vector6d out = x;
-  if (imu.active() && config_.imu.orientation) {
-    out.head<3>() = PoseToMotion(imu.end_motion()).head<3>();
-  }
-  poses_.push_back({t_s, T_world_sweep_start_ * MotionToPose(out)});
+  poses_.push_back({t_s, T_world_sweep_start_ * MotionToPose(OutputMotion(x, imu))});
 }
 
 // The sweep's end pose replaces the odometry's pose at (or after) that instant.
@@ -225,7 +230,7 @@ MappingJob Loam::PrepareMapping(double t1_s, const ImuSweep& imu) const {
 void Loam::StartProvisionally(const MappingJob& job) {
   const Pose3 T_end = job.T_world_start * MotionToPose(job.guess);
   odometry_.SetReference(ProjectToEnd(job.deskewed, job.t0_s, job.t1_s, job.guess));
-  EndSweepPose(job.t1_s, T_end);
+  EndSweepPose(job.t1_s, job.T_world_start * MotionToPose(OutputMotion(job.guess, job.imu)));
   CarryVelocity(job.guess, job.t1_s - job.t0_s, job.imu);
   last_motion_ = job.guess;
   last_duration_s_ = job.t1_s - job.t0_s;

@@ -134,6 +134,10 @@ TEST_CASE("LOAM with threaded mapping ends the room-turn mission as accurately",
   INFO("end-point error " << EndError(e, sim) << " m, largest " << MaxError(e, e.truth) << " m");
   CHECK(EndError(e, sim) < 0.6);
   CHECK(MaxError(e, e.truth) < 1.0);
+  // The odometry's poses and the stand-in sweep-end poses turn as the IMU says (measured 0.45
+  // degrees RMS over all poses; 0.79 with the odometry's own rotation).
+  INFO("tilt error " << TiltErrorRmsDeg(e) << " deg RMS");
+  CHECK(TiltErrorRmsDeg(e) < 0.55);
   for (size_t k = 1; k < e.poses.size(); ++k) CHECK(e.poses[k].t_s > e.poses[k - 1].t_s);
   CHECK(e.sweeps == Approx(sim.time_s()).margin(2));
   CHECK(e.plane_map_points > 10000u);
