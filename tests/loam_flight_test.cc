@@ -54,16 +54,24 @@ FlownEstimate FlyWithLoam(cli::PreparedRun& run, bool threaded_mapping = false) 
   return e;
 }
 
+// Where t_s falls among the truth's samples, searched on from *j (poses come in time order):
+// between samples *j - 1 and *j, at this share of the way.
+double TruthShare(const std::vector<std::pair<double, Eigen::Vector3d>>& truth, double t_s,
+                  size_t* j) {
+  while (*j + 1 < truth.size() && truth[*j].first < t_s) ++*j;
+  const double t0 = truth[*j - 1].first, t1 = truth[*j].first;
+  return std::clamp((t_s - t0) / (t1 - t0), 0.0, 1.0);
+}
+
 // The largest position error of any pose against the 200 Hz truth recorded in the flight.
 double MaxError(const FlownEstimate& e,
                 const std::vector<std::pair<double, Eigen::Vector3d>>& truth) {
   double worst = 0.0;
   size_t j = 1;
   for (const slam::PoseEstimate& p : e.poses) {
-    while (j + 1 < truth.size() && truth[j].first < p.t_s) ++j;
-    const auto& [t0, a] = truth[j - 1];
-    const auto& [t1, b] = truth[j];
-    const Eigen::Vector3d at = a + (b - a) * std::clamp((p.t_s - t0) / (t1 - t0), 0.0, 1.0);
+    const double s = TruthShare(truth, p.t_s, &j);
+    const Eigen::Vector3d& a = truth[j - 1].second;
+    const Eigen::Vector3d at = a + (truth[j].second - a) * s;
     worst = std::max(worst, (p.T_world_body.translation() - at).norm());
   }
   return worst;
@@ -75,9 +83,7 @@ double TiltErrorRmsDeg(const FlownEstimate& e) {
   double sum = 0.0;
   size_t j = 1;
   for (const slam::PoseEstimate& p : e.poses) {
-    while (j + 1 < e.truth.size() && e.truth[j].first < p.t_s) ++j;
-    const double t0 = e.truth[j - 1].first, t1 = e.truth[j].first;
-    const double s = std::clamp((p.t_s - t0) / (t1 - t0), 0.0, 1.0);
+    const double s = TruthShare(e.truth, p.t_s, &j);
     const Eigen::Vector3d up_true =
         e.truth_q[j - 1].slerp(s, e.truth_q[j]) * Eigen::Vector3d::UnitZ();
     const Eigen::Vector3d up = p.T_world_body.linear() * Eigen::Vector3d::UnitZ();
