@@ -53,6 +53,8 @@ class ImuSweep {
   Pose3 ExactDeviationAt(double t_s) const;
   // The IMU's end-to-end motion, a prior for the odometry.
   const Pose3& end_motion() const { return end_; }
+  // Its rotation as a rotation vector [rad] (made once, with the sweep).
+  Eigen::Vector3d end_rotation() const { return end_motion_.head<3>(); }
   // From unfiltered, gravity-compensated acceleration with zero velocity at t0, in the body frame
   // at t0: the displacement and the velocity change over the sweep. The velocity the sweep
   // started with adds v0 (t1 - t0) and v0.

@@ -87,11 +87,7 @@ ImuSweep Loam::ImuFor(double t0_s, double t1_s) const {
 // Within a sweep, the latest odometry extrapolated; at its start, the motion prediction.
 Vector6d Loam::Guess(double t_s, const ImuSweep& imu, const MotionPrior& predicted) const {
   if (partial_t_s_ > sweep_t0_s_) {
-    Vector6d x = partial_ * (t_s - sweep_t0_s_) / (partial_t_s_ - sweep_t0_s_);
-    if (imu.active() && config_.imu.orientation) {
-      x.head<3>() = PoseToMotion(imu.end_motion()).head<3>();
-    }
-    return x;
+    return WithImuRotation(partial_ * (t_s - sweep_t0_s_) / (partial_t_s_ - sweep_t0_s_), imu);
   }
   return predicted.mean;
 }
@@ -101,9 +97,8 @@ MotionPrior Loam::Predict(double t1_s, const ImuSweep& imu) const {
   const double T = t1_s - sweep_t0_s_;
   MotionPrior prior;
   const bool with_imu = imu.active();
-  prior.mean.head<3>() = with_imu && config_.imu.orientation
-                             ? Vector6d(PoseToMotion(imu.end_motion())).head<3>()
-                             : Eigen::Vector3d(last_motion_.head<3>() * T / last_duration_s_);
+  prior.mean.head<3>() = last_motion_.head<3>() * T / last_duration_s_;
+  prior.mean = WithImuRotation(prior.mean, imu);
   prior.mean.tail<3>() = velocity_mps_ * T + (with_imu ? imu.DisplacementWithout(bias_.bias_mps2())
                                                        : Eigen::Vector3d::Zero());
   const double rad =
@@ -129,16 +124,11 @@ void Loam::CarryVelocity(const Vector6d& x, double duration_s, const ImuSweep& i
   }
 }
 
-// The odometry's motion as put out: turned as the IMU says since the sweep's start. The odometry
-// solves rotation from a partial sweep against the one before (its poses' tilt scattered
-// 0.5-0.65 degrees RMS on the default mission), while the gyro holds it to 0.1-0.2 degrees over
-// a sweep. Only the output: the position, and the motion handed on to the mapping, stay the
-// odometry's.
-Vector6d Loam::OutputMotion(const Vector6d& x, const ImuSweep& imu) const {
+// x turned as the IMU says since the sweep's start, when its orientation is used: the gyro holds
+// the rotation to 0.1-0.2 degrees over a sweep, better than a solve from a partial sweep.
+Vector6d Loam::WithImuRotation(const Vector6d& x, const ImuSweep& imu) const {
   Vector6d out = x;
-  if (imu.active() && config_.imu.orientation) {
-    out.head<3>() = PoseToMotion(imu.end_motion()).head<3>();
-  }
+  if (imu.active() && config_.imu.orientation) out.head<3>() = imu.end_rotation();
   return out;
 }
 
@@ -177,7 +167,10 @@ void Loam::RunOdometry(double t_s) {
   }
   partial_ = x;
   partial_t_s_ = t_s;
-  poses_.push_back({t_s, T_world_sweep_start_ * MotionToPose(OutputMotion(x, imu))});
+  // The pose put out turns as the IMU says (the odometry's own poses were tilted 0.5-0.65 degrees
+  // RMS on the default mission). Only the output: the position, and the motion handed on to the
+  // mapping, stay the odometry's.
+  poses_.push_back({t_s, T_world_sweep_start_ * MotionToPose(WithImuRotation(x, imu))});
 }
 
 // The sweep's end pose replaces the odometry's pose at (or after) that instant.
@@ -230,7 +223,7 @@ MappingJob Loam::PrepareMapping(double t1_s, const ImuSweep& imu) const {
 void Loam::StartProvisionally(const MappingJob& job) {
   const Pose3 T_end = job.T_world_start * MotionToPose(job.guess);
   odometry_.SetReference(ProjectToEnd(job.deskewed, job.t0_s, job.t1_s, job.guess));
-  EndSweepPose(job.t1_s, job.T_world_start * MotionToPose(OutputMotion(job.guess, job.imu)));
+  EndSweepPose(job.t1_s, job.T_world_start * MotionToPose(WithImuRotation(job.guess, job.imu)));
   CarryVelocity(job.guess, job.t1_s - job.t0_s, job.imu);
   last_motion_ = job.guess;
   last_duration_s_ = job.t1_s - job.t0_s;

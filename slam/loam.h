@@ -142,7 +142,7 @@ class Loam {
   ImuSweep ImuFor(double t0_s, double t1_s) const;
   Vector6d Guess(double t_s, const ImuSweep& imu, const MotionPrior& predicted) const;
   MotionPrior Predict(double t1_s, const ImuSweep& imu) const;
-  Vector6d OutputMotion(const Vector6d& x, const ImuSweep& imu) const;
+  Vector6d WithImuRotation(const Vector6d& x, const ImuSweep& imu) const;
   void CarryVelocity(const Vector6d& x, double duration_s, const ImuSweep& imu);
   void Log(double t_s, const std::string& what) { events_.push_back({t_s, what}); }
 
