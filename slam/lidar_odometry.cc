@@ -86,12 +86,20 @@ bool LidarOdometry::PlaneAt(const Eigen::Vector3d& q, const Eigen::Vector3d& p,
     const Eigen::Vector3d& j = pts[idx[0]];
     if ((j - pts[l]).cross(j - pts[m]).norm() < 1e-4) return Pick::kNone;  // collinear
     *c = PlaneThrough(p, 0.0, j, pts[l], pts[m]);
+    const auto on_plane = [&](int i) {
+      return std::abs((pts[i] - j).dot(c->axis)) <= config_.plane_max_offset_m;
+    };
     for (int k = 0; k < std::min(n, kFirstCandidates); ++k) {
-      if (std::abs((pts[idx[k]] - j).dot(c->axis)) > config_.plane_max_offset_m) {
-        return Pick::kNone;
-      }
+      if (!on_plane(idx[k])) return Pick::kNone;
     }
-    return Pick::kFound;
+    // m alone off j's line does not hold the plane: where j's line runs along a floor by a wall,
+    // the nearest points are that line's, all on any plane through it, and an m on the wall makes
+    // one that stands across the corridor (the school ring's north leg: normals along its axis
+    // from floor points by a door). A point of another line must lie on it too.
+    for (int k = 1; k < n; ++k) {
+      if (idx[k] != m && plane_lines_[idx[k]] != line_j && on_plane(idx[k])) return Pick::kFound;
+    }
+    return Pick::kMore;
   });
 }
 

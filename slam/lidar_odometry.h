@@ -57,7 +57,8 @@ struct OdometryConfig {
   // feature (up to six) all lie within this distance of it. Three points that straddle two
   // surfaces, such as a floor and a wall near their corner, make a plane tilted between them
   // whose normal pulls along directions neither surface constrains (along a corridor's axis:
-  // the first short sweep of the held-out corridor) [m].
+  // the first short sweep of the held-out corridor). A point of a scan line other than j's and
+  // m's must lie within it too: near such a corner the nearest points may all be j's line [m].
   double plane_max_offset_m = 0.02;
   // A feature that has moved less than this since its correspondence was found keeps it, from
   // round to round and from one estimate of the sweep to the next (LOAM's odometry re-finds its

@@ -198,8 +198,8 @@ int PlaneMatchesAt(const slam::ProjectedSweep& reference, const Vector3d& p, dou
   return report.plane_matches;
 }
 
-void AddRow(slam::ProjectedSweep* reference, int line, double y, double z) {
-  for (double x = -1.0; x <= 1.0 + 1e-9; x += 0.2) {
+void AddRow(slam::ProjectedSweep* reference, int line, double y, double z, double step_m = 0.2) {
+  for (double x = -1.0; x <= 1.0 + 1e-9; x += step_m) {
     reference->planes.push_back(Vector3d(x, y, z));
     reference->plane_lines.push_back(line);
   }
@@ -226,4 +226,25 @@ TEST_CASE("eq. (3)'s plane is refused where j, l and m straddle a floor and a wa
   AddRow(&floor, 2, 0.2, -1.5);
   CHECK(PlaneMatchesAt(floor, Vector3d(0.0, 0.32, -1.49),
                        slam::OdometryConfig().plane_max_offset_m) == 1);
+}
+
+TEST_CASE("eq. (3)'s plane is refused where m alone holds it off j's scan line", "[slam]") {
+  // j's line runs along the floor by a wall, its points 5 cm apart, and the wall's line climbs
+  // across the wall from m: the six nearest are j's line and m, all on the plane through them,
+  // tilted 63 degrees. The wall line's next point is 5 cm off it, the floor's next line 13 cm.
+  slam::ProjectedSweep corner;
+  AddRow(&corner, 0, 0.8, -1.5, 0.05);  // floor, by the wall
+  for (double x = 0.0; x <= 1.0 + 1e-9; x += 0.2) {
+    corner.planes.push_back(Vector3d(x, 0.9, -1.45 + 0.3 * x));  // wall, from 5 cm up
+    corner.plane_lines.push_back(1);
+  }
+  AddRow(&corner, 2, 0.5, -1.5);  // floor, farther out
+  const double max_offset_m = slam::OdometryConfig().plane_max_offset_m;
+  CHECK(PlaneMatchesAt(corner, Vector3d(0.0, 0.81, -1.49), max_offset_m) == 0);
+  // With the wall's line gone, m is on the floor's next line, whose other points lie on the
+  // plane: the floor, kept.
+  slam::ProjectedSweep floor;
+  AddRow(&floor, 0, 0.8, -1.5, 0.05);
+  AddRow(&floor, 2, 0.5, -1.5);
+  CHECK(PlaneMatchesAt(floor, Vector3d(0.0, 0.81, -1.49), max_offset_m) == 1);
 }
