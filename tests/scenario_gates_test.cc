@@ -54,6 +54,11 @@ TEST_CASE("gate: a short leg of a held-out floor (the atrium) meets its budgets"
   CheckGate("scenarios/gates/heldout_atrium.yaml");
 }
 
+TEST_CASE("gate: once round a held-out floor's ring corridor (the school) meets its budgets",
+          "[gate]") {
+  CheckGate("scenarios/gates/heldout_school.yaml");
+}
+
 TEST_CASE("gate: a regressed SLAM fails the room-turn gate with exit code 4", "[gate]") {
   test::TempDir dir;
   const test::CliResult run =
