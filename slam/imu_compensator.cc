@@ -94,7 +94,8 @@ ImuCompensator::Sample ImuCompensator::At(double t_s) const {
 
 // Integrates from t0 with zero velocity (it cancels out of the deviation): attitude from the
 // autopilot's estimate, position twice from the acceleration in the body-at-t0 frame.
-ImuSweep ImuCompensator::Sweep(double t0_s, double t1_s) const {
+ImuSweep ImuCompensator::Sweep(double t0_s, double t1_s,
+                               const Eigen::Vector3d& body_bias_mps2) const {
   assert(Covers(t0_s) && Covers(t1_s));
   if (!config_.orientation && !config_.acceleration) return ImuSweep();
   std::vector<double> times{t0_s};
@@ -116,7 +117,9 @@ ImuSweep ImuCompensator::Sweep(double t0_s, double t1_s) const {
   for (size_t k = 0; k < times.size(); ++k) {
     const Sample s = At(times[k]);
     const Eigen::Quaterniond q_rel = q0_inv * s.q_world_body;
-    Eigen::Vector3d a = q0_inv * s.accel_mps2;
+    // A bias left in would bow the sweep by b T^2 / 8 (1.1 cm at 0.09 m/s^2 over 1 s) and turn
+    // each registration a little toward the side it pushes.
+    const Eigen::Vector3d a = q0_inv * s.accel_mps2 - q_rel * body_bias_mps2;
     const Eigen::Vector3d raw = q_rel * s.raw_accel_mps2 + g0;
     const Eigen::Matrix3d R = q_rel.toRotationMatrix();
     if (k > 0) {

@@ -81,7 +81,9 @@ void Loam::AddLine(const sensors::LidarScan& scan, const ScanLine& line, const F
 
 ImuSweep Loam::ImuFor(double t0_s, double t1_s) const {
   if (!config_.use_imu || !imu_.Covers(t0_s) || !imu_.Covers(t1_s)) return ImuSweep();
-  return imu_.Sweep(t0_s, t1_s);
+  // The de-skew takes out the bias the prior takes out: left in, a lateral bias turned the
+  // heading (the school ring: 0.94 correlation between the learnt b_y and the heading error).
+  return imu_.Sweep(t0_s, t1_s, bias_.bias_mps2());
 }
 
 // Within a sweep, the latest odometry extrapolated; at its start, the motion prediction.

@@ -209,3 +209,23 @@ TEST_CASE("a body-frame accelerometer bias moves the prior's integrals by B b an
   CHECK((biased.velocity_change_per_bias - C).cwiseAbs().maxCoeff() < 1e-5);
   CHECK((biased.displacement_per_bias - B).cwiseAbs().maxCoeff() < 1e-5);
 }
+
+TEST_CASE("the de-skew takes the estimated accelerometer bias out", "[slam]") {
+  // Turning at 1 rad/s with no acceleration, an accelerometer biased by b along body y: left in,
+  // the bias bows the sweep by the sag of its rotating pull; taken out, nothing deviates from the
+  // linear interpolation, as for the unbiased turn above.
+  const Vector3d b(0.0, 0.09, 0.0);
+  const slam::ImuCompensator c = Feed(Unfiltered(), 1.0, 0.0, 3.0, b);
+  const slam::ImuSweep kept = c.Sweep(1.0, 2.0);
+  const slam::ImuSweep taken_out = c.Sweep(1.0, 2.0, b);
+  for (double t : {1.25, 1.5, 1.8}) {
+    CAPTURE(t);
+    CHECK(taken_out.DeviationAt(t).translation().norm() < 1e-9);
+    CHECK(kept.DeviationAt(t).translation().norm() > 0.005);
+  }
+  // Without the turn the sag is the parabola's: b s (1 - s) T^2 / 2 at fraction s, toward -b.
+  const slam::ImuSweep straight = Feed(Unfiltered(), 0.0, 0.0, 3.0, b).Sweep(1.0, 2.0);
+  const Vector3d sag = straight.DeviationAt(1.5).translation();
+  CHECK(sag.y() == Approx(-0.09 * 0.125).margin(1e-5));
+  CHECK(std::abs(sag.x()) + std::abs(sag.z()) < 1e-9);
+}
