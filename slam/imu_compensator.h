@@ -101,9 +101,9 @@ class ImuCompensator {
   bool Covers(double t_s) const;
   // The IMU's view of [t0, t1]; both must be covered. The motion the sweep is de-skewed with
   // integrates the acceleration less body_bias_mps2, the accelerometer bias as estimated (the
-  // raw integrals take it out later, per bias: ImuSweep::DisplacementWithout).
-  ImuSweep Sweep(double t0_s, double t1_s,
-                 const Eigen::Vector3d& body_bias_mps2 = Eigen::Vector3d::Zero()) const;
+  // raw integrals take it out later, per bias: ImuSweep::DisplacementWithout). No default: a
+  // caller that forgets the estimate de-skews with the bias in, which turned the heading.
+  ImuSweep Sweep(double t0_s, double t1_s, const Eigen::Vector3d& body_bias_mps2) const;
   // Forgets samples no longer needed for times >= t_s.
   void DropBefore(double t_s);
   const ImuCompensatorConfig& config() const { return config_; }

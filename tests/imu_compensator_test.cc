@@ -13,6 +13,9 @@ using Eigen::Vector3d;
 
 namespace {
 
+// The de-skew's bias estimate where a case is not about it.
+const Vector3d kNoBias = Vector3d::Zero();
+
 // A body yawing at `rate` and accelerating along world x at `accel`, sampled at 150 Hz: the
 // IMU's attitude and specific force (gravity included).
 // `bias` is added to every specific force, in the body frame, as an accelerometer's would be.
@@ -41,7 +44,7 @@ slam::ImuCompensatorConfig Unfiltered() {
 
 TEST_CASE("a constant turn deviates nothing from the linear interpolation", "[slam]") {
   const slam::ImuCompensator c = Feed(Unfiltered(), 1.0, 0.0, 3.0);
-  const slam::ImuSweep sweep = c.Sweep(1.0, 2.0);
+  const slam::ImuSweep sweep = c.Sweep(1.0, 2.0, kNoBias);
   REQUIRE(sweep.active());
   CHECK(slam::PoseToMotion(sweep.end_motion()).head<3>().isApprox(Vector3d(0, 0, 1.0), 1e-9));
   for (double t : {1.1, 1.37, 1.5, 1.93}) {
@@ -54,7 +57,7 @@ TEST_CASE("a constant turn deviates nothing from the linear interpolation", "[sl
 TEST_CASE("a constant acceleration deviates by the parabola's sag", "[slam]") {
   const double a = 1.5;
   const slam::ImuCompensator c = Feed(Unfiltered(), 0.0, a, 3.0);
-  const slam::ImuSweep sweep = c.Sweep(1.0, 2.0);
+  const slam::ImuSweep sweep = c.Sweep(1.0, 2.0, kNoBias);
   // From rest at t0 (the velocity cancels): x(t) = a t^2 / 2 against the chord s x(T).
   for (double s : {0.25, 0.5, 0.8}) {
     const double t = s * 1.0;
@@ -72,15 +75,15 @@ TEST_CASE("no gravity is left through the high-pass, and each part switches off"
   slam::ImuCompensatorConfig config;
   config.filter.kind = slam::AccelFilterKind::kHighPass;
   const slam::ImuCompensator c = Feed(config, 0.5, 0.0, 20.0);
-  const slam::ImuSweep sweep = c.Sweep(15.0, 16.0);
+  const slam::ImuSweep sweep = c.Sweep(15.0, 16.0, kNoBias);
   CHECK(sweep.DeviationAt(15.5).translation().norm() < 1e-3);  // no 9.81 m/s^2 left in
   slam::ImuCompensatorConfig no_rotation = Unfiltered();
   no_rotation.orientation = false;
-  const slam::ImuSweep flat = Feed(no_rotation, 1.0, 0.0, 3.0).Sweep(1.0, 2.0);
+  const slam::ImuSweep flat = Feed(no_rotation, 1.0, 0.0, 3.0).Sweep(1.0, 2.0, kNoBias);
   CHECK(Eigen::AngleAxisd(flat.end_motion().linear()).angle() < 1e-12);
   slam::ImuCompensatorConfig none = Unfiltered();
   none.orientation = none.acceleration = false;
-  CHECK(!Feed(none, 1.0, 1.0, 3.0).Sweep(1.0, 2.0).active());
+  CHECK(!Feed(none, 1.0, 1.0, 3.0).Sweep(1.0, 2.0, kNoBias).active());
 }
 
 // A hovering body rocking in roll, 10 deg at 0.5 Hz, and not moving: its accelerometer sees
@@ -104,7 +107,7 @@ TEST_CASE("a rocking body that does not move gets no translation from any filter
       s.gyro_radps = Vector3d(amplitude_rad * w * std::cos(w * s.t_s), 0, 0);
       c.Add(s);
     }
-    const slam::ImuSweep sweep = c.Sweep(15.0, 16.0);
+    const slam::ImuSweep sweep = c.Sweep(15.0, 16.0, kNoBias);
     for (double t : {15.25, 15.5, 15.75}) {
       CAPTURE(static_cast<int>(kind), t);
       CHECK(sweep.DeviationAt(t).translation().norm() < 1e-4);
@@ -134,7 +137,7 @@ TEST_CASE("the interpolated deviation matches the deviation at each instant", "[
     q = (q * Eigen::Quaterniond(Eigen::AngleAxisd(rate.norm() / 600.0, rate.normalized())))
             .normalized();
   }
-  const slam::ImuSweep sweep = c.Sweep(1.0, 2.0);
+  const slam::ImuSweep sweep = c.Sweep(1.0, 2.0, kNoBias);
   double largest_m = 0.0;
   for (double t = 1.0005; t < 2.0; t += 0.0031) {
     const slam::Pose3 exact = sweep.ExactDeviationAt(t);
@@ -181,7 +184,7 @@ TEST_CASE("a sweep that starts just before the IMU's first sample still gets its
   const double lead_s = 1.0 / 150.0;
   REQUIRE(c.Covers(-lead_s));
   CHECK_FALSE(c.Covers(-slam::ImuCompensatorConfig{}.hold_before_first_s - 1e-3));
-  const slam::ImuSweep sweep = c.Sweep(-lead_s, 0.5);
+  const slam::ImuSweep sweep = c.Sweep(-lead_s, 0.5, kNoBias);
   REQUIRE(sweep.active());
   // Held over the lead at its first value, the acceleration adds 2 * lead * 0.5 + lead^2 of
   // displacement to the 0.25 m of the half second after it.
@@ -193,8 +196,8 @@ TEST_CASE("a body-frame accelerometer bias moves the prior's integrals by B b an
   // Yawing at 1 rad/s, the bias turns with the body: B and C must carry that turn. Removing the
   // bias from the biased stream gives the unbiased stream's integrals.
   const Vector3d bias(0.04, -0.03, 0.02);
-  const slam::ImuSweep clean = Feed(Unfiltered(), 1.0, 0.5, 3.0).Sweep(1.0, 2.0);
-  const slam::ImuSweep biased = Feed(Unfiltered(), 1.0, 0.5, 3.0, bias).Sweep(1.0, 2.0);
+  const slam::ImuSweep clean = Feed(Unfiltered(), 1.0, 0.5, 3.0).Sweep(1.0, 2.0, kNoBias);
+  const slam::ImuSweep biased = Feed(Unfiltered(), 1.0, 0.5, 3.0, bias).Sweep(1.0, 2.0, kNoBias);
   CHECK((biased.displacement_m - clean.displacement_m).norm() > 0.02);
   CHECK((biased.DisplacementWithout(bias) - clean.displacement_m).norm() < 1e-12);
   CHECK((biased.VelocityChangeWithout(bias) - clean.velocity_change_mps).norm() < 1e-12);
@@ -216,7 +219,7 @@ TEST_CASE("the de-skew takes the estimated accelerometer bias out", "[slam]") {
   // linear interpolation, as for the unbiased turn above.
   const Vector3d b(0.0, 0.09, 0.0);
   const slam::ImuCompensator c = Feed(Unfiltered(), 1.0, 0.0, 3.0, b);
-  const slam::ImuSweep kept = c.Sweep(1.0, 2.0);
+  const slam::ImuSweep kept = c.Sweep(1.0, 2.0, kNoBias);
   const slam::ImuSweep taken_out = c.Sweep(1.0, 2.0, b);
   for (double t : {1.25, 1.5, 1.8}) {
     CAPTURE(t);
@@ -224,7 +227,7 @@ TEST_CASE("the de-skew takes the estimated accelerometer bias out", "[slam]") {
     CHECK(kept.DeviationAt(t).translation().norm() > 0.005);
   }
   // Without the turn the sag is the parabola's: b s (1 - s) T^2 / 2 at fraction s, toward -b.
-  const slam::ImuSweep straight = Feed(Unfiltered(), 0.0, 0.0, 3.0, b).Sweep(1.0, 2.0);
+  const slam::ImuSweep straight = Feed(Unfiltered(), 0.0, 0.0, 3.0, b).Sweep(1.0, 2.0, kNoBias);
   const Vector3d sag = straight.DeviationAt(1.5).translation();
   CHECK(sag.y() == Approx(-0.09 * 0.125).margin(1e-5));
   CHECK(std::abs(sag.x()) + std::abs(sag.z()) < 1e-9);
