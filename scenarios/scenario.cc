@@ -94,6 +94,11 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
             "encoder latch-to-receipt latency the SLAM assumes [s]");
   c->Number("slam.start_sigma_m", &k.mapping.start_sigma_m, 1e-4, 10.0,
             "how far a sweep's start may move from the previous sweep's end [m]");
+  c->Number("slam.start_sigma_rad", &k.mapping.start_sigma_rad, 1e-5, 1.0,
+            "how far a sweep's start may tilt from the previous sweep's end [rad]");
+  c->Number("slam.start_heading_sigma_rad", &k.mapping.start_heading_sigma_rad, 0.0, 1.0,
+            "how far a sweep's start heading may turn from the previous sweep's end [rad] (0: "
+            "as slam.start_sigma_rad)");
   c->Number("slam.gravity_sigma_rad", &k.mapping.gravity_sigma_rad, 0.0, 1.0,
             "how far a sweep's start may tilt from the autopilot's gravity [rad] (0: not held)");
   c->Number("slam.plane_line_ratio", &k.mapping.plane_line_ratio, 0.0, 1.0,
@@ -108,6 +113,13 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
             "an odometry guess this many motion-prior sigmas off is not a mapping start");
   c->Number("slam.motion_sigma_imu_m", &k.motion_sigma_imu_m, 1e-4, 10.0,
             "sigma of the IMU's predicted displacement over a sweep [m]");
+  c->Number("slam.motion_sigma_imu_rad", &k.motion_sigma_imu_rad, 1e-5, 1.0,
+            "sigma of the IMU's predicted rotation over a sweep [rad]");
+  c->Number("slam.motion_sigma_imu_heading_rad", &k.motion_sigma_imu_heading_rad, 0.0, 1.0,
+            "sigma of that rotation's heading [rad] (0 with slam.motion_sigma_imu_heading_per_turn "
+            "0: as slam.motion_sigma_imu_rad)");
+  c->Number("slam.motion_sigma_imu_heading_per_turn", &k.motion_sigma_imu_heading_per_turn, 0.0,
+            1.0, "the heading's sigma grows by this share of the sweep's turn");
   c->Number("slam.odometry_gate_sigma", &k.odometry_gate_sigma, 0.0, 1e9,
             "an odometry answer this many motion-prior sigmas off is replaced by the prior "
             "(0: never)");

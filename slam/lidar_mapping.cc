@@ -165,10 +165,25 @@ std::vector<Correspondence> LidarMapping::Match(const SweepFeatures& sweep, doub
   return cs;
 }
 
+namespace {
+
+// The information of a rotation with per-axis sigmas, its turn about the unit u (body frame)
+// replaced by heading_sigma_rad when that is > 0.
+Eigen::Matrix3d TurnInformation(const Eigen::Vector3d& sigma_rad, double heading_sigma_rad,
+                                const Eigen::Vector3d& u) {
+  const Eigen::Matrix3d axes = sigma_rad.cwiseAbs2().cwiseInverse().asDiagonal();
+  if (heading_sigma_rad <= 0.0) return axes;
+  const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - u * u.transpose();
+  return across * axes * across + u * u.transpose() / (heading_sigma_rad * heading_sigma_rad);
+}
+
+}  // namespace
+
 // The priors on [e; x], weighed against the correspondences. The start correction's rotation is
 // held at the previous sweep's end and, with the autopilot's up g, its tilt toward g: with u the
 // estimate's up in the body at the start, a correction e turns it to u - e x u, so the tilt
-// residual is (u - g) + [u]x e, which leaves e's turn about u (the heading) free.
+// residual is (u - g) + [u]x e, which leaves e's turn about u (the heading) free. Both rotations'
+// turns about u are held apart from their tilt: the heading is the autopilot's better half.
 LidarMapping::Prior LidarMapping::PriorFor(size_t correspondences, const Pose3& T_world_start,
                                            const MotionPrior& prior) const {
   const double scale = static_cast<double>(correspondences) / config_.effective_correspondences *
@@ -177,13 +192,17 @@ LidarMapping::Prior LidarMapping::PriorFor(size_t correspondences, const Pose3& 
   sigma.head<3>().setConstant(config_.start_sigma_rad);
   sigma.segment<3>(3).setConstant(config_.start_sigma_m);
   sigma.tail<6>() = prior.sigma;
+  const Eigen::Vector3d u = T_world_start.linear().transpose() * Eigen::Vector3d::UnitZ();
   Prior p;
   p.information = Matrix12d::Zero();
   p.information.diagonal() = scale * sigma.cwiseAbs2().cwiseInverse();
+  p.information.topLeftCorner<3, 3>() =
+      scale * TurnInformation(sigma.head<3>(), config_.start_heading_sigma_rad, u);
+  p.information.block<3, 3>(6, 6) =
+      scale * TurnInformation(prior.sigma.head<3>(), prior.heading_sigma_rad, u);
   p.mean = Vector12d::Zero();
   p.mean.tail<6>() = prior.mean;
   if (prior.up_start_body && config_.gravity_sigma_rad > 0.0) {
-    const Eigen::Vector3d u = T_world_start.linear().transpose() * Eigen::Vector3d::UnitZ();
     const Eigen::Matrix3d A = Hat(u);
     const double w = scale / (config_.gravity_sigma_rad * config_.gravity_sigma_rad);
     p.information.topLeftCorner<3, 3>() += w * A.transpose() * A;

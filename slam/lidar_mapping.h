@@ -67,6 +67,13 @@ struct MappingConfig {
   // mid-sweep).
   double start_sigma_m = 0.04;
   double start_sigma_rad = 0.014;
+  // How far the start's heading (its turn about the estimate's up) may be from the previous
+  // sweep's end [rad]; 0: as start_sigma_rad. Where the map constrains the heading it still
+  // corrects it by this much a sweep, several times the autopilot's own heading walk (about 1e-3
+  // a second). Where the map does not, the heading holds: a round gallery's walls fit a turn
+  // about its centre as well as the truth, and at 0.014 its sweeps were registered about 0.011
+  // rad short a sweep, 22 degrees over a 17 m plain arc (the held-out museum rotunda).
+  double start_heading_sigma_rad = 0.002;
   // How far the sweep's start may tilt from the autopilot's gravity [rad]; 0: not held at all.
   // Without it roll and pitch are held only by the map, which tilts slowly where each new part
   // is registered slightly tilted (the held-out warehouse: 0.4 degrees of pitch by 20 s). The
@@ -98,6 +105,9 @@ struct MappingConfig {
 struct MotionPrior {
   Vector6d mean = Vector6d::Zero();
   Vector6d sigma = Vector6d::Constant(1e3);  // rotation [rad] then translation [m]
+  // The sigma of the rotation's turn about the estimate's up (the heading) [rad], which the
+  // autopilot knows better than its tilt; 0: as sigma's rotation.
+  double heading_sigma_rad = 0.0;
   // The autopilot's world up at the sweep's start, in the body frame there: when known, the
   // start's tilt is held toward it (MappingConfig::gravity_sigma_rad).
   std::optional<Eigen::Vector3d> up_start_body;

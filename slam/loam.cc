@@ -1,5 +1,6 @@
 #include "slam/loam.h"
 
+#include <cmath>
 #include <cstdio>
 
 namespace nodlab::slam {
@@ -107,6 +108,11 @@ MotionPrior Loam::Predict(double t1_s, const ImuSweep& imu) const {
       with_imu && config_.imu.orientation ? config_.motion_sigma_imu_rad : config_.motion_sigma_rad;
   const double m = with_imu ? config_.motion_sigma_imu_m : config_.motion_sigma_m;
   prior.sigma << rad, rad, rad, m, m, m;
+  if (with_imu && config_.imu.orientation) {
+    prior.heading_sigma_rad =
+        std::hypot(config_.motion_sigma_imu_heading_rad,
+                   config_.motion_sigma_imu_heading_per_turn * imu.end_rotation().norm());
+  }
   return prior;
 }
 

@@ -60,6 +60,13 @@ struct SlamConfig {
   // into the next through the velocity.
   double motion_sigma_imu_m = 0.15;
   double motion_sigma_imu_rad = 0.01;
+  // With the IMU's orientation, the heading's part of that rotation is held tighter than its
+  // tilt [rad]: the autopilot's heading walks by about 1e-3 rad a second (sensors/imu_model.h)
+  // where its tilt error changes by 0.002, and the map corrects the tilt through gravity anyway.
+  // Plus this share of the sweep's turn, for a gyro's scale-factor error (the MPU-6000's is up
+  // to 3 % and autopilots calibrate only its offsets; the simulated gyro has none).
+  double motion_sigma_imu_heading_rad = 0.0015;
+  double motion_sigma_imu_heading_per_turn = 0.01;
   double motion_sigma_m = 0.5;
   double motion_sigma_rad = 0.2;
   // An odometry answer farther than this many of the prediction's sigmas from it, on any axis,
