@@ -59,6 +59,11 @@ TEST_CASE("gate: once round a held-out floor's ring corridor (the school) meets 
   CheckGate("scenarios/gates/heldout_school.yaml");
 }
 
+TEST_CASE("gate: once round a held-out floor's round gallery (the museum) meets its budgets",
+          "[gate]") {
+  CheckGate("scenarios/gates/heldout_museum.yaml");
+}
+
 TEST_CASE("gate: a regressed SLAM fails the room-turn gate with exit code 4", "[gate]") {
   test::TempDir dir;
   const test::CliResult run =
