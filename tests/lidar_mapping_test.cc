@@ -338,12 +338,12 @@ double GalleryEndHeading(double turn_rad, double prior_heading_sigma_rad,
 TEST_CASE("in a round gallery the sweep turns as far as the autopilot's heading says", "[slam]") {
   // 1 m along a 9.75 m radius: 0.103 rad, of which the guess misses 0.031.
   const double turn = 1.0 / kGalleryRadius;
-  const double held = GalleryEndHeading(turn, 0.0015, 0.002);
+  const double held = GalleryEndHeading(turn, 0.0015, MappingConfig().start_heading_sigma_rad);
   // The heading as loosely held as the tilt: the prior's translation, as short as the guess,
   // keeps part of the guess's turn.
   const double loose = GalleryEndHeading(turn, 0.0, 0.0);
   INFO("turn " << turn << ", held " << held << ", loose " << loose);
-  // Held: within a tenth of what the guess missed (measured: 0.0005 rad off). Loose: more than
+  // Held: within a tenth of what the guess missed (measured: 0.0003 rad off). Loose: more than
   // half of that miss is kept (measured: 0.027 rad).
   CHECK(std::abs(held - turn) < 0.1 * 0.3 * turn);
   CHECK(std::abs(loose - turn) > 0.5 * 0.3 * turn);
