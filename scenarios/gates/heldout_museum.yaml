@@ -3,9 +3,9 @@
 # 100 degree arc of them is plain, where the walls fit a turn about the gallery's centre as well as
 # the truth: only the autopilot's heading tells how far each sweep turned. With the heading held
 # no tighter than the tilt, the run lost about 20 degrees about the centre on the plain arc: on
-# this seed 10.3 % drift, ATE 3.84 m; with only the start's heading held, 5.5 %, 2.12 m; with only
-# the motion's, 7.0 %, 2.73 m; with both (slam/README.md), 0.04 %, 0.164 m, map error p95
-# 0.058 m. Seeds 1-8 now give 0.02-0.05 % and ATE 0.10-0.31 m.
+# this seed 10.3 % drift, ATE 3.84 m; with only the start's heading held, 7.7 %, 2.95 m; with only
+# the motion's, 7.0 %, 2.73 m; with both (slam/README.md), 0.03 %, 0.085 m, map error p95
+# 0.052 m. Seeds 1-8 now give 0.02-0.04 % and ATE 0.085-0.22 m.
 world: ../../sim/worlds/museum_rotunda.xml
 environment: indoor
 seed: 3
@@ -35,5 +35,5 @@ mission:
     - [0.0, -9.75, 1.5]
 gate:
   max_drift_pct: 0.5
-  max_ate_m: 0.25
-  max_map_error_p95_m: 0.12
+  max_ate_m: 0.2
+  max_map_error_p95_m: 0.1
