@@ -69,7 +69,7 @@ struct MappingConfig {
   double start_sigma_rad = 0.014;
   // How far the start's heading (its turn about the estimate's up) may be from the previous
   // sweep's end [rad]; 0: as start_sigma_rad. The previous sweep's mapped heading is good to
-  // about this (0.0013 rad RMS a sweep against the truth, the held-out museum), and where the map
+  // about this (0.0014 rad RMS a sweep against the truth, the held-out museum), and where the map
   // constrains the heading it still corrects it by this much a sweep, as much as the autopilot's
   // heading walks in a second. Where the map does not, the heading holds: a round gallery's walls
   // fit a turn about its centre as well as the truth, and at 0.014 each start turned with the
