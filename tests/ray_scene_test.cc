@@ -2,8 +2,12 @@
 // on what each ray hits and how far away, in every shipped world and on the vehicle itself.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "sensors/ray_scene.h"
 #include "sim/vehicle.h"
@@ -102,10 +106,14 @@ Agreement CompareWorld(const std::string& world_file, int rays) {
 }  // namespace
 
 TEST_CASE("Embree agrees with mj_ray within 0.1 mm in every shipped world", "[sensors]") {
-  for (const char* world : {"sim/worlds/building_floor.xml", "sim/worlds/closed_room.xml",
-                            "sim/worlds/courtyard.xml", "sim/worlds/office_long_corridor.xml",
-                            "sim/worlds/warehouse_aisles.xml", "sim/worlds/atrium_floor.xml",
-                            "sim/worlds/parking_garage.xml", "sim/worlds/lab_suite.xml"}) {
+  std::vector<std::string> worlds;
+  for (const auto& entry : std::filesystem::directory_iterator(test::SourcePath("sim/worlds"))) {
+    if (entry.path().extension() == ".xml")
+      worlds.push_back("sim/worlds/" + entry.path().filename().string());
+  }
+  std::sort(worlds.begin(), worlds.end());
+  REQUIRE(worlds.size() >= 12);
+  for (const std::string& world : worlds) {
     const Agreement a = CompareWorld(world, 4000);
     INFO(world << ": " << a.hits << " hits of " << a.rays << ", worst " << a.worst_m << " m, "
                << a.mismatched << " mismatched");
