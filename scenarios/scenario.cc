@@ -97,8 +97,8 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
   c->Number("slam.start_sigma_rad", &k.mapping.start_sigma_rad, 1e-5, 1.0,
             "how far a sweep's start may tilt from the previous sweep's end [rad]");
   c->Number("slam.start_heading_sigma_rad", &k.mapping.start_heading_sigma_rad, 0.0, 1.0,
-            "how far a sweep's start heading may turn from the previous sweep's end [rad] (0: "
-            "as slam.start_sigma_rad)");
+            "how far a sweep's start heading may turn from the previous sweep's end [rad], "
+            "where the IMU's heading is used (0: as slam.start_sigma_rad)");
   c->Number("slam.gravity_sigma_rad", &k.mapping.gravity_sigma_rad, 0.0, 1.0,
             "how far a sweep's start may tilt from the autopilot's gravity [rad] (0: not held)");
   c->Number("slam.plane_line_ratio", &k.mapping.plane_line_ratio, 0.0, 1.0,

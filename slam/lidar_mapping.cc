@@ -196,8 +196,12 @@ LidarMapping::Prior LidarMapping::PriorFor(size_t correspondences, const Pose3& 
   Prior p;
   p.information = Matrix12d::Zero();
   p.information.diagonal() = scale * sigma.cwiseAbs2().cwiseInverse();
+  // The start's heading is held only where the autopilot's is known: without it the previous
+  // sweep's heading is the map's alone, and only the map can correct it.
+  const double start_heading_sigma_rad =
+      prior.heading_sigma_rad > 0.0 ? config_.start_heading_sigma_rad : 0.0;
   p.information.topLeftCorner<3, 3>() =
-      scale * TurnInformation(sigma.head<3>(), config_.start_heading_sigma_rad, u);
+      scale * TurnInformation(sigma.head<3>(), start_heading_sigma_rad, u);
   p.information.block<3, 3>(6, 6) =
       scale * TurnInformation(prior.sigma.head<3>(), prior.heading_sigma_rad, u);
   p.mean = Vector12d::Zero();

@@ -68,12 +68,14 @@ struct MappingConfig {
   double start_sigma_m = 0.04;
   double start_sigma_rad = 0.014;
   // How far the start's heading (its turn about the estimate's up) may be from the previous
-  // sweep's end [rad]; 0: as start_sigma_rad. The previous sweep's mapped heading is good to
-  // about this (0.0014 rad RMS a sweep against the truth, the held-out museum), and where the map
-  // constrains the heading it still corrects it by this much a sweep, as much as the autopilot's
-  // heading walks in a second. Where the map does not, the heading holds: a round gallery's walls
-  // fit a turn about its centre as well as the truth, and at 0.014 each start turned with the
-  // odometry's poor guess, 13-44 degrees lost over a 17 m plain arc (the held-out museum).
+  // sweep's end [rad], where the motion prior holds the heading (MotionPrior::heading_sigma_rad
+  // > 0: the autopilot's heading is used); 0, or without it: as start_sigma_rad. The previous
+  // sweep's mapped heading is good to about this (0.0014 rad RMS a sweep against the truth, the
+  // held-out museum), and where the map constrains the heading it still corrects it by this much a
+  // sweep, as much as the autopilot's heading walks in a second. Where the map does not, the
+  // heading holds: a round gallery's walls fit a turn about its centre as well as the truth, and at
+  // 0.014 each start turned with the odometry's poor guess, 13-44 degrees lost over a 17 m plain
+  // arc (the held-out museum).
   double start_heading_sigma_rad = 0.001;
   // How far the sweep's start may tilt from the autopilot's gravity [rad]; 0: not held at all.
   // Without it roll and pitch are held only by the map, which tilts slowly where each new part

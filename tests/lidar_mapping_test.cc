@@ -347,4 +347,7 @@ TEST_CASE("in a round gallery the sweep turns as far as the autopilot's heading 
   // half of that miss is kept (measured: 0.027 rad).
   CHECK(std::abs(held - turn) < 0.1 * 0.3 * turn);
   CHECK(std::abs(loose - turn) > 0.5 * 0.3 * turn);
+  // Without the autopilot's heading (LOAM alone, or its orientation unused) the start's heading is
+  // not held either: only the map can correct the previous sweep's.
+  CHECK(GalleryEndHeading(turn, 0.0, MappingConfig().start_heading_sigma_rad) == loose);
 }
