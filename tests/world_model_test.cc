@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include <cstring>
+#include <filesystem>
+#include <string>
 
 #include "sim/sim_error.h"
 #include "sim/world_model.h"
@@ -45,13 +47,19 @@ TEST_CASE("every shipped world loads with the vehicle") {
 TEST_CASE("every held-out validation world loads with the vehicle") {
   // Floors the SLAM was not developed on (README, "Held-out floors"); the atrium's floor is a slab
   // of boxes round its void, so no geom is called "floor" there.
-  for (const char* name : {"office_long_corridor", "warehouse_aisles", "atrium_floor",
-                           "parking_garage", "lab_suite"}) {
+  // Each mission in scenarios/heldout/ flies the world of its own name.
+  int worlds = 0;
+  for (const auto& e : std::filesystem::directory_iterator(test::SourcePath("scenarios/heldout"))) {
+    if (e.path().extension() != ".yaml") continue;
+    ++worlds;
+    const std::string name = e.path().stem().string();
+    INFO(name);
     const sim::WorldModel w =
         sim::WorldModel::Load(test::SourcePath("sim/worlds/") + name + ".xml", kVehicle);
     CHECK(w.model()->ngeom > 40);
     CHECK(mj_name2id(w.model(), mjOBJ_BODY, "uav") >= 0);
   }
+  CHECK(worlds >= 9);
 }
 
 TEST_CASE("meshes from binary STL and OBJ load, relative to the world file") {
