@@ -114,10 +114,11 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
   c->Number("slam.motion_sigma_imu_m", &k.motion_sigma_imu_m, 1e-4, 10.0,
             "sigma of the IMU's predicted displacement over a sweep [m]");
   c->Number("slam.motion_sigma_imu_rad", &k.motion_sigma_imu_rad, 1e-5, 1.0,
-            "sigma of the IMU's predicted rotation over a sweep [rad]");
+            "sigma of the IMU's predicted rotation over a sweep [rad]: its tilt, and its "
+            "heading where that is not held apart");
   c->Number("slam.motion_sigma_imu_heading_rad", &k.motion_sigma_imu_heading_rad, 0.0, 1.0,
             "sigma of that rotation's heading [rad] (0 with slam.motion_sigma_imu_heading_per_turn "
-            "0: as slam.motion_sigma_imu_rad)");
+            "0: as slam.motion_sigma_imu_rad, and the start's heading is not held apart either)");
   c->Number("slam.motion_sigma_imu_heading_per_turn", &k.motion_sigma_imu_heading_per_turn, 0.0,
             1.0, "the heading's sigma grows by this share of the sweep's turn");
   c->Number("slam.odometry_gate_sigma", &k.odometry_gate_sigma, 0.0, 1e9,
