@@ -109,6 +109,11 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
             "the line [m]");
   c->Integer("slam.plane_wide_neighbours", &s->slam_plane_wide_neighbours, 5, 64,
              "how many neighbours that wider look-up takes");
+  c->Flag("slam.plane_faces", &k.mapping.plane_faces,
+          "a planar feature's map neighbours seen from the other face of their plane (the "
+          "ceiling under a floor, a partition's far side) are another surface, left out");
+  c->Number("slam.face_min_cos", &k.mapping.face_min_cos, 0.0, 0.99,
+            "a view within this cosine of running along a plane is of neither face");
   c->Number("slam.guess_gate_sigma", &k.mapping.guess_gate_sigma, 1.0, 1e9,
             "an odometry guess this many motion-prior sigmas off is not a mapping start");
   c->Number("slam.motion_sigma_imu_m", &k.motion_sigma_imu_m, 1e-4, 10.0,

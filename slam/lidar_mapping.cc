@@ -62,7 +62,7 @@ std::optional<LidarMapping::Nearby> LidarMapping::NeighboursOf(const LocalMap& m
                                                                int min_count) const {
   Nearby n;
   const double max = config_.max_neighbour_distance_m;
-  n.count = map.Nearest(p, k, max, n.points.data(), n.squared_m2.data());
+  n.count = map.Nearest(p, k, max, n.points.data(), n.squared_m2.data(), n.views.data());
   if (n.count < min_count) {
     return std::nullopt;
   }
@@ -101,7 +101,25 @@ bool LidarMapping::OnOneLine(const Nearby& n) const {
   return n.eigenvalues[1] < config_.plane_line_ratio * n.eigenvalues[2];
 }
 
-bool LidarMapping::PlaneAt(const LocalMap& map, const Eigen::Vector3d& p, Correspondence* c) const {
+// Whether most of the neighbours seen from a known side of their plane saw the other face than
+// view (a unit vector, or zero) does. Views within face_min_cos of running along the plane are of
+// no known side: there a slightly tilted fit turns one side into the other.
+bool LidarMapping::OtherFace(const Nearby& h, const Eigen::Vector3d& view) const {
+  if (!config_.plane_faces) return false;
+  const Eigen::Vector3d normal = h.eigenvectors.col(0);
+  const double seen = normal.dot(view);
+  if (std::abs(seen) <= config_.face_min_cos) return false;
+  int same = 0, other = 0;
+  for (int i = 0; i < h.count; ++i) {
+    const double cos = normal.dot(h.views[i]);
+    if (std::abs(cos) <= config_.face_min_cos) continue;
+    ++((cos > 0.0) == (seen > 0.0) ? same : other);
+  }
+  return other > same;
+}
+
+bool LidarMapping::PlaneAt(const LocalMap& map, const Eigen::Vector3d& p,
+                           const Eigen::Vector3d& view, Correspondence* c) const {
   const int k = config_.neighbours;
   std::optional<Nearby> h = NeighboursOf(map, p, k, k);
   if (!h) return false;
@@ -119,6 +137,7 @@ bool LidarMapping::PlaneAt(const LocalMap& map, const Eigen::Vector3d& p, Corres
       if ((offset - offset.dot(along) * along).norm() > config_.plane_line_reach_m) return false;
     }
   }
+  if (OtherFace(*h, view)) return false;
   const Eigen::Vector3d normal = h->eigenvectors.col(0);
   for (int i = 0; i < h->count; ++i) {
     if (std::abs((h->points[i] - h->centroid).dot(normal)) > config_.plane_max_offset_m) {
@@ -145,10 +164,13 @@ std::vector<Correspondence> LidarMapping::Match(const SweepFeatures& sweep, doub
   const auto add = [&](const FeaturePoint& f, bool edge, size_t i) {
     if (i % stride != 0) return;
     const double s = t1_s > t0_s ? (f.t_s - t0_s) / (t1_s - t0_s) : 1.0;
-    const Eigen::Vector3d world = T_world_corrected * ApplyMotion(x, s, f.p_body);
+    const Eigen::Vector3d at_start = ApplyMotion(x, s, f.p_body);
+    const Eigen::Vector3d world = T_world_corrected * at_start;
     const Correspondence* found =
         kept->Get(i, f.t_s, world, config_.rematch_distance_m, [&](Correspondence* c) {
-          return edge ? LineAt(map.edges, world, c) : PlaneAt(map.planes, world, c);
+          if (edge) return LineAt(map.edges, world, c);
+          const Eigen::Vector3d view = T_world_corrected.linear() * (s * x.tail<3>() - at_start);
+          return PlaneAt(map.planes, world, view.normalized(), c);
         });
     if (found == nullptr) return;
     Correspondence c = *found;
@@ -305,15 +327,19 @@ Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, double t0_s, do
 }
 
 void LidarMapping::Insert(const ProjectedSweep& sweep, const Pose3& T_world_body) {
-  std::vector<Eigen::Vector3d> edges, planes;
-  edges.reserve(sweep.edges.size());
-  planes.reserve(sweep.planes.size());
-  for (const Eigen::Vector3d& p : sweep.edges) edges.push_back(T_world_body * p);
-  for (const Eigen::Vector3d& p : sweep.planes) planes.push_back(T_world_body * p);
-  std::vector<Eigen::Vector3d> kept;
+  SeenPoints edges, planes;
+  edges.points.reserve(sweep.edges.size());
+  planes.points.reserve(sweep.planes.size());
+  planes.views.reserve(sweep.plane_views.size());
+  for (const Eigen::Vector3d& p : sweep.edges) edges.points.push_back(T_world_body * p);
+  for (const Eigen::Vector3d& p : sweep.planes) planes.points.push_back(T_world_body * p);
+  for (const Eigen::Vector3d& v : sweep.plane_views) {
+    planes.views.push_back(T_world_body.linear() * v);
+  }
+  SeenPoints kept;
   edge_map_.Add(edges, &kept);
   edge_local_.Update(edge_map_, kept, T_world_body.translation());
-  kept.clear();
+  kept = SeenPoints();
   plane_map_.Add(planes, &kept);
   plane_local_.Update(plane_map_, kept, T_world_body.translation());
 }

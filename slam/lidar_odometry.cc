@@ -177,8 +177,11 @@ ProjectedSweep ProjectToEnd(const SweepFeatures& sweep, double t0_s, double t1_s
     out.edge_lines.push_back(f.line);
   }
   for (const FeaturePoint& f : sweep.less_flat) {
-    out.planes.push_back(project(f));
+    const double s = Fraction(f.t_s, t0_s, t1_s);
+    const Eigen::Vector3d at_start = ApplyMotion(x, s, f.p_body);
+    out.planes.push_back(end_inverse * at_start);
     out.plane_lines.push_back(f.line);
+    out.plane_views.push_back((end_inverse.linear() * (s * x.tail<3>() - at_start)).normalized());
   }
   return out;
 }

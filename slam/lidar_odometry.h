@@ -25,10 +25,13 @@ struct SweepFeatures {
   void Clear() { sharp.clear(), less_sharp.clear(), flat.clear(), less_flat.clear(); }
 };
 
-// A sweep's features de-skewed into the body frame at one instant.
+// A sweep's features de-skewed into the body frame at one instant, and for each planar one the
+// unit direction toward where the body was when it was seen (same frame): the face it lies on.
+// The body's origin stands for the sensor's, a few centimetres off: no surface lies between them.
 struct ProjectedSweep {
   std::vector<Eigen::Vector3d> edges, planes;
   std::vector<int> edge_lines, plane_lines;
+  std::vector<Eigen::Vector3d> plane_views;
 };
 
 // The odometry's solver: few iterations (each round matches again), and a direction counts as

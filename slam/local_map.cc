@@ -1,29 +1,36 @@
 #include "slam/local_map.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace nodlab::slam {
 
-void LocalMap::Update(const VoxelMap& map, const std::vector<Eigen::Vector3d>& added,
+void LocalMap::Update(const VoxelMap& map, const SeenPoints& added,
                       const Eigen::Vector3d& centre_world) {
-  recent_points_.insert(recent_points_.end(), added.begin(), added.end());
+  std::vector<Eigen::Vector3d>& recent_points = recent_seen_.points;
+  recent_points.insert(recent_points.end(), added.points.begin(), added.points.end());
+  recent_seen_.views.insert(recent_seen_.views.end(), added.views.begin(), added.views.end());
+  recent_seen_.views.resize(recent_points.size(), Eigen::Vector3d::Zero());
   const bool moved = (centre_world - base_centre_world_).norm() > config_.margin_m;
   const bool grown =
-      static_cast<double>(recent_points_.size()) > config_.regrow_fraction * base_.size() ||
+      static_cast<double>(recent_points.size()) > config_.regrow_fraction * base_.size() ||
       map.size() < static_cast<size_t>(config_.small_map_points);
   if (base_builds_ == 0 || moved || grown) {
     base_centre_world_ = centre_world;
-    base_ = KdTree(map.PointsNear(centre_world, config_.radius_m + config_.margin_m));
-    recent_points_.clear();
+    SeenPoints near = map.PointsNear(centre_world, config_.radius_m + config_.margin_m);
+    base_ = KdTree(std::move(near.points));
+    base_views_ = std::move(near.views);
+    recent_seen_ = SeenPoints();
     recent_ = KdTree();
     ++base_builds_;
     return;
   }
-  if (!added.empty()) recent_ = KdTree(recent_points_);
+  if (!added.points.empty()) recent_ = KdTree(recent_points);
 }
 
 int LocalMap::Nearest(const Eigen::Vector3d& q, int k, double max_distance_m,
-                      Eigen::Vector3d* points, double* squared_distances_m2) const {
+                      Eigen::Vector3d* points, double* squared_distances_m2,
+                      Eigen::Vector3d* views) const {
   k = std::min(k, kMaxK);
   int base_found[kMaxK], recent_found[kMaxK];
   double base_d2[kMaxK], recent_d2[kMaxK];
@@ -35,9 +42,11 @@ int LocalMap::Nearest(const Eigen::Vector3d& q, int k, double max_distance_m,
   for (; n < k && (i < nb || j < nr); ++n) {
     if (j == nr || (i < nb && base_d2[i] <= recent_d2[j])) {
       points[n] = base_.points()[base_found[i]];
+      if (views) views[n] = base_views_[base_found[i]];
       squared_distances_m2[n] = base_d2[i++];
     } else {
       points[n] = recent_.points()[recent_found[j]];
+      if (views) views[n] = recent_seen_.views[recent_found[j]];
       squared_distances_m2[n] = recent_d2[j++];
     }
   }

@@ -33,15 +33,15 @@ class LocalMap {
  public:
   explicit LocalMap(const LocalMapConfig& config) : config_(config) {}
 
-  // After `added` (the points the map kept) joined `map`, with the vehicle now at centre_world.
-  void Update(const VoxelMap& map, const std::vector<Eigen::Vector3d>& added,
-              const Eigen::Vector3d& centre_world);
+  // After `added` (the points the map kept, with their views) joined `map`, with the vehicle now
+  // at centre_world.
+  void Update(const VoxelMap& map, const SeenPoints& added, const Eigen::Vector3d& centre_world);
 
   // Up to k (<= kMaxK) nearest points within max_distance_m over both trees, nearest first, with
-  // their squared distances [m^2], into buffers of at least k entries. Safe to call from several
-  // threads at once.
+  // their squared distances [m^2] and, if views is given, their views, into buffers of at least
+  // k entries. Safe to call from several threads at once.
   int Nearest(const Eigen::Vector3d& q, int k, double max_distance_m, Eigen::Vector3d* points,
-              double* squared_distances_m2) const;
+              double* squared_distances_m2, Eigen::Vector3d* views = nullptr) const;
   static constexpr int kMaxK = KdTree::kMaxBoundedK;
 
   size_t size() const { return base_.size() + recent_.size(); }
@@ -50,7 +50,8 @@ class LocalMap {
  private:
   LocalMapConfig config_;
   KdTree base_, recent_;
-  std::vector<Eigen::Vector3d> recent_points_;
+  std::vector<Eigen::Vector3d> base_views_;  // by base_'s point index
+  SeenPoints recent_seen_;                   // recent_'s points, by index, and their views
   Eigen::Vector3d base_centre_world_ = Eigen::Vector3d::Zero();
   int base_builds_ = 0;
 };

@@ -75,19 +75,38 @@ size_t VoxelMap::KeyHash::operator()(Key key) const {
 
 VoxelMap::VoxelMap(const VoxelMapConfig& config) : config_(config) { Validate(config_); }
 
-int VoxelMap::Add(const std::vector<Eigen::Vector3d>& points_world,
-                  std::vector<Eigen::Vector3d>* kept) {
+int VoxelMap::Add(const SeenPoints& seen_world, SeenPoints* kept) {
+  const std::vector<Eigen::Vector3d>& points = seen_world.points;
+  const bool viewed = !seen_world.views.empty();
+  if (viewed && seen_world.views.size() != points.size()) {
+    throw std::invalid_argument("VoxelMap::Add: one view per point, or none");
+  }
   int count = 0;
-  for (const Eigen::Vector3d& p : points_world) {
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3d& p = points[i];
     if (!InBound(p, config_.bound_m)) continue;
     if (!voxels_.insert(VoxelKey(p, config_.voxel_m)).second) continue;
-    std::vector<Eigen::Vector3f>& cube = cubes_[VoxelKey(p, config_.cube_m)];
-    cube.push_back(p.cast<float>());
+    Cube& cube = cubes_[VoxelKey(p, config_.cube_m)];
+    cube.points.push_back(p.cast<float>());
+    cube.views.push_back(viewed ? Eigen::Vector3f(seen_world.views[i].cast<float>())
+                                : Eigen::Vector3f::Zero());
     // Read back from the map itself: with a local `Vector3f stored = p.cast<float>()`, GCC 12.2
     // at -O2 handed back p unrounded from `stored.cast<double>()` (local map test, brute force).
-    if (kept) kept->push_back(cube.back().cast<double>());
+    if (kept) {
+      kept->points.push_back(cube.points.back().cast<double>());
+      kept->views.push_back(cube.views.back().cast<double>());
+    }
     ++count;
   }
+  return count;
+}
+
+int VoxelMap::Add(const std::vector<Eigen::Vector3d>& points_world,
+                  std::vector<Eigen::Vector3d>* kept) {
+  SeenPoints seen{points_world, {}};
+  SeenPoints stored;
+  const int count = Add(seen, kept ? &stored : nullptr);
+  if (kept) kept->insert(kept->end(), stored.points.begin(), stored.points.end());
   return count;
 }
 
@@ -111,7 +130,7 @@ std::vector<VoxelMap::Key> VoxelMap::CubesNear(const Eigen::Vector3d& centre_wor
   }
   if (span > static_cast<double>(cubes_.size())) {
     // A reach wider than the map: scanning the occupied cubes is cheaper than the range.
-    for (const auto& [key, points] : cubes_) {
+    for (const auto& [key, cube] : cubes_) {
       if (CentreWithin(Unpack(key), cube_m, centre_world, radius_m)) selected.push_back(key);
     }
   } else {
@@ -130,28 +149,30 @@ std::vector<VoxelMap::Key> VoxelMap::CubesNear(const Eigen::Vector3d& centre_wor
   return selected;
 }
 
-std::vector<Eigen::Vector3d> VoxelMap::Gather(const std::vector<Key>& sorted_cubes) const {
+SeenPoints VoxelMap::Gather(const std::vector<Key>& sorted_cubes) const {
   size_t count = 0;
-  for (Key key : sorted_cubes) count += cubes_.at(key).size();
-  std::vector<Eigen::Vector3d> points;
-  points.reserve(count);
+  for (Key key : sorted_cubes) count += cubes_.at(key).points.size();
+  SeenPoints seen;
+  seen.points.reserve(count);
+  seen.views.reserve(count);
   for (Key key : sorted_cubes) {
-    for (const Eigen::Vector3f& p : cubes_.at(key)) points.push_back(p.cast<double>());
+    const Cube& cube = cubes_.at(key);
+    for (const Eigen::Vector3f& p : cube.points) seen.points.push_back(p.cast<double>());
+    for (const Eigen::Vector3f& v : cube.views) seen.views.push_back(v.cast<double>());
   }
-  return points;
+  return seen;
 }
 
-std::vector<Eigen::Vector3d> VoxelMap::PointsNear(const Eigen::Vector3d& centre_world,
-                                                  double radius_m) const {
+SeenPoints VoxelMap::PointsNear(const Eigen::Vector3d& centre_world, double radius_m) const {
   return Gather(CubesNear(centre_world, radius_m));
 }
 
 std::vector<Eigen::Vector3d> VoxelMap::AllPoints() const {
   std::vector<Key> keys;
   keys.reserve(cubes_.size());
-  for (const auto& [key, points] : cubes_) keys.push_back(key);
+  for (const auto& [key, cube] : cubes_) keys.push_back(key);
   std::sort(keys.begin(), keys.end());
-  return Gather(keys);
+  return Gather(keys).points;
 }
 
 }  // namespace nodlab::slam

@@ -22,6 +22,14 @@ struct VoxelMapConfig {
   double bound_m = 500.0;
 };
 
+// Map points, each with the unit direction from it toward where the sensor saw it from (world
+// frame): which face of a surface the point lies on, so that the floor above a slab is not
+// taken for the ceiling below it. A zero view is unknown and takes either face.
+struct SeenPoints {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<Eigen::Vector3d> views;  // one per point, or empty for all unknown
+};
+
 // The key of the cell of edge cell_m holding p: equal keys, same cell, for cells within 2^20 of
 // the origin on each axis (in-bound points of a valid VoxelMapConfig, or a sweep's own points).
 uint64_t VoxelKey(const Eigen::Vector3d& p, double cell_m);
@@ -38,15 +46,17 @@ class VoxelMap {
 
   // Adds world-frame points; the first point to fall in a voxel (in argument order, then call
   // order) is kept and later ones in that voxel are dropped, as are points outside the bound and
-  // non-finite ones. Returns how many points were kept; `kept`, if given, gets them as stored.
+  // non-finite ones. Returns how many points were kept; `kept`, if given, gets them as stored,
+  // with their views.
+  int Add(const SeenPoints& seen_world, SeenPoints* kept = nullptr);
+  // The same for points of unknown view.
   int Add(const std::vector<Eigen::Vector3d>& points_world,
           std::vector<Eigen::Vector3d>* kept = nullptr);
 
   // The points of every cube whose centre is within radius_m of centre_world (by cube-centre
   // distance, so points up to radius_m + cube_m * sqrt(3) / 2 away may come back, and some
   // points nearer than radius_m may not).
-  std::vector<Eigen::Vector3d> PointsNear(const Eigen::Vector3d& centre_world,
-                                          double radius_m) const;
+  SeenPoints PointsNear(const Eigen::Vector3d& centre_world, double radius_m) const;
   std::vector<Eigen::Vector3d> AllPoints() const;
 
   size_t size() const { return voxels_.size(); }
@@ -62,11 +72,16 @@ class VoxelMap {
   };
 
   std::vector<Key> CubesNear(const Eigen::Vector3d& centre_world, double radius_m) const;
-  std::vector<Eigen::Vector3d> Gather(const std::vector<Key>& sorted_cubes) const;
+  // A cube's points in insertion order, their views alongside, both rounded to float.
+  struct Cube {
+    std::vector<Eigen::Vector3f> points, views;
+  };
+
+  SeenPoints Gather(const std::vector<Key>& sorted_cubes) const;
 
   VoxelMapConfig config_;
-  std::unordered_set<Key, KeyHash> voxels_;                               // occupied voxels
-  std::unordered_map<Key, std::vector<Eigen::Vector3f>, KeyHash> cubes_;  // in insertion order
+  std::unordered_set<Key, KeyHash> voxels_;  // occupied voxels
+  std::unordered_map<Key, Cube, KeyHash> cubes_;
 };
 
 }  // namespace nodlab::slam

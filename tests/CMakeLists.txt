@@ -11,6 +11,7 @@ add_executable(nodlab_tests
   so3_test.cc
   lidar_odometry_test.cc
   lidar_mapping_test.cc
+  mapping_faces_test.cc
   reversal_vibration_test.cc
   accel_bias_estimator_test.cc
   accel_filter_test.cc

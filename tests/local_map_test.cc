@@ -36,6 +36,11 @@ std::vector<double> BruteForce(const std::vector<Eigen::Vector3d>& points, const
   return d2;
 }
 
+// A unit vector that varies with the point (toward a far-off spot).
+Eigen::Vector3d ViewOf(const Eigen::Vector3d& p) {
+  return (Eigen::Vector3d(0.3, -50.0, 20.0) - p).normalized();
+}
+
 std::vector<Eigen::Vector3d> RandomPoints(std::mt19937& rng, const Eigen::Vector3d& centre,
                                           double half_m, int n) {
   std::uniform_real_distribution<double> u(-half_m, half_m);
@@ -77,20 +82,25 @@ TEST_CASE("the local map answers as brute force over the map, sweep after sweep"
   // rebuilt now and then (moved or grown), the recent tree every sweep.
   for (int sweep = 0; sweep < 25; ++sweep) {
     const Eigen::Vector3d at(sweep * 1.0, 0.0, 0.0);
-    std::vector<Eigen::Vector3d> kept;
-    map.Add(RandomPoints(rng, at, 4.0, 600), &kept);
+    // Each point's view is a function of the point, so the view that comes back with a found
+    // point tells whether it travelled with that point through both trees and their rebuilds.
+    SeenPoints seen{RandomPoints(rng, at, 4.0, 600), {}};
+    for (const Eigen::Vector3d& p : seen.points) seen.views.push_back(ViewOf(p));
+    SeenPoints kept;
+    map.Add(seen, &kept);
     local.Update(map, kept, at);
     const std::vector<Eigen::Vector3d> all = map.AllPoints();
     REQUIRE(local.size() == all.size());  // every cube is within 30 m here
-    Eigen::Vector3d found[5];
+    Eigen::Vector3d found[5], views[5];
     double d2[5];
     for (const Eigen::Vector3d& q : RandomPoints(rng, at, 4.0, 50)) {
-      const int n = local.Nearest(q, 5, 0.5, found, d2);
+      const int n = local.Nearest(q, 5, 0.5, found, d2, views);
       const std::vector<double> truth = BruteForce(all, q, 5, 0.5);
       REQUIRE(n == static_cast<int>(truth.size()));
       for (int i = 0; i < n; ++i) {
         CHECK(d2[i] == truth[i]);
         CHECK(SquaredDistance(found[i], q) == d2[i]);
+        CHECK((views[i] - ViewOf(found[i])).norm() < 1e-5);  // float storage
       }
     }
   }
@@ -105,8 +115,8 @@ TEST_CASE("the local map leaves out cubes far from the vehicle", "[slam]") {
   config.radius_m = 20.0;
   config.margin_m = 5.0;
   LocalMap local(config);
-  std::vector<Eigen::Vector3d> kept;
-  map.Add({{1.0, 1.0, 1.0}, {101.0, 1.0, 1.0}}, &kept);
+  SeenPoints kept;
+  map.Add(SeenPoints{{{1.0, 1.0, 1.0}, {101.0, 1.0, 1.0}}, {}}, &kept);
   local.Update(map, kept, Eigen::Vector3d::Zero());
   Eigen::Vector3d found[1];
   double d2[1];

@@ -64,6 +64,11 @@ TEST_CASE("gate: once round a held-out floor's round gallery (the museum) meets 
   CheckGate("scenarios/gates/heldout_museum.yaml");
 }
 
+TEST_CASE("gate: up a held-out floor's stair hall to its upper storey meets its budgets",
+          "[gate]") {
+  CheckGate("scenarios/gates/heldout_stairwell.yaml");
+}
+
 TEST_CASE("gate: a regressed SLAM fails the room-turn gate with exit code 4", "[gate]") {
   test::TempDir dir;
   const test::CliResult run =

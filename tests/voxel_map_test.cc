@@ -9,10 +9,12 @@
 #include <limits>
 #include <map>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "slam/voxel_map.h"
 
+using nodlab::slam::SeenPoints;
 using nodlab::slam::VoxelMap;
 using nodlab::slam::VoxelMapConfig;
 
@@ -121,11 +123,12 @@ TEST_CASE("negative coordinates fall in floor voxels and floor cubes", "[slam]")
   CHECK(map.Add({{-0.09, 0.02, 0.02}}) == 0);  // voxel (-1, 0, 0), taken
   CHECK(map.Add({{-0.11, 0.02, 0.02}}) == 1);  // voxel (-2, 0, 0)
   CHECK(map.cube_count() == 2);                // cubes (-1, 0, 0) and (0, 0, 0)
-  const std::vector<Eigen::Vector3d> negative_cube = map.PointsNear({-5, 5, 5}, 0.0);
+  const std::vector<Eigen::Vector3d> negative_cube = map.PointsNear({-5, 5, 5}, 0.0).points;
   REQUIRE(negative_cube.size() == 2);
   CHECK(negative_cube[0] == Stored({-0.05, 0.01, 0.01}));
   CHECK(negative_cube[1] == Stored({-0.11, 0.02, 0.02}));
-  CHECK(map.PointsNear({5, 5, 5}, 0.0) == std::vector<Eigen::Vector3d>{Stored({0.05, 0.01, 0.01})});
+  CHECK(map.PointsNear({5, 5, 5}, 0.0).points ==
+        std::vector<Eigen::Vector3d>{Stored({0.05, 0.01, 0.01})});
 }
 
 TEST_CASE("points outside the bound and non-finite points are dropped", "[slam]") {
@@ -167,7 +170,7 @@ TEST_CASE("PointsNear returns exactly the points of the selected cubes in order"
   for (const auto& [centre, radius_m] : probes) {
     INFO("centre " << centre.transpose() << " radius " << radius_m);
     const std::vector<Eigen::Vector3d> expected = ExpectedNear(kept, config, centre, radius_m);
-    const std::vector<Eigen::Vector3d> got = map.PointsNear(centre, radius_m);
+    const std::vector<Eigen::Vector3d> got = map.PointsNear(centre, radius_m).points;
     CHECK(got.size() == expected.size());
     const long at = FirstDifference(got, expected);
     if (at >= 0 && at < long(std::min(got.size(), expected.size()))) {
@@ -176,8 +179,8 @@ TEST_CASE("PointsNear returns exactly the points of the selected cubes in order"
     }
     CHECK(at == -1);
   }
-  CHECK(map.PointsNear({0, 0, 0}, 1e4).size() == map.size());
-  CHECK(map.PointsNear({-5, -5, -5}, 0.0).size() == size_t(cubes.at({-1, -1, -1})));
+  CHECK(map.PointsNear({0, 0, 0}, 1e4).points.size() == map.size());
+  CHECK(map.PointsNear({-5, -5, -5}, 0.0).points.size() == size_t(cubes.at({-1, -1, -1})));
 }
 
 TEST_CASE("two maps fed the same points give identical AllPoints", "[slam]") {
@@ -212,4 +215,22 @@ TEST_CASE("bad configs are rejected naming the field", "[slam]") {
   CHECK_THROWS_WITH(VoxelMap(with(0.1, 10, -1)), Contains("bound_m"));
   CHECK_THROWS_WITH(VoxelMap(with(1e-4, 10, 500)), Contains("bound_m"));
   CHECK_NOTHROW(VoxelMap(with(0.05, 10, 500)));
+}
+
+TEST_CASE("each kept point keeps its own view, and points of unknown view have none", "[slam]") {
+  VoxelMap map(VoxelMapConfig{});
+  const Eigen::Vector3d up(0, 0, 1), east(1, 0, 0);
+  SeenPoints kept;
+  // The second point falls in the first one's voxel: dropped, and its view with it.
+  CHECK(map.Add(SeenPoints{{{0.01, 0.01, 0.01}, {0.02, 0.02, 0.02}, {0.51, 0.01, 0.01}},
+                           {up, east, east}},
+                &kept) == 2);
+  REQUIRE(kept.views.size() == 2);
+  CHECK(kept.views[0] == up);
+  CHECK(kept.views[1] == east);
+  CHECK(map.Add({{0.91, 0.01, 0.01}}) == 1);
+  const SeenPoints near = map.PointsNear({0, 0, 0}, 10.0);
+  REQUIRE(near.points.size() == 3);
+  CHECK(near.views == std::vector<Eigen::Vector3d>{up, east, Eigen::Vector3d::Zero()});
+  CHECK_THROWS_AS(map.Add(SeenPoints{{{2.0, 0.0, 0.0}}, {up, up}}), std::invalid_argument);
 }
