@@ -5,7 +5,8 @@
 # no tighter than the tilt, the run lost about 20 degrees about the centre on the plain arc: on
 # this seed 10.3 % drift, ATE 3.84 m; with only the start's heading held, 7.7 %, 2.95 m; with only
 # the motion's, 7.0 %, 2.73 m; with both (slam/README.md), 0.03 %, 0.085 m, map error p95
-# 0.052 m. Seeds 1-8 now give 0.02-0.04 % and ATE 0.085-0.22 m.
+# 0.052 m. Seeds 1-8 then gave 0.02-0.04 % and ATE 0.085-0.22 m. With a plane's faces told apart
+# as well (slam/README.md), this seed gives 0.03 %, 0.126 m, 0.060 m.
 world: ../../sim/worlds/museum_rotunda.xml
 environment: indoor
 seed: 3

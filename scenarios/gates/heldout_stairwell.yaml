@@ -3,7 +3,9 @@
 # to land (~60 m at 1 m/s). The upper storey's floor lies on the slab 0.3 m above the lobby's
 # ceiling, which is all the map holds there on first entering: unless the mapping tells a face
 # seen from above from one seen from below (slam/README.md), the floor takes the ceiling for its
-# plane and the whole storey is mapped 0.3 m low. FILLED_IN_BELOW
+# plane and the whole storey is mapped 0.3 m low: seeds 1-4 then gave ATE 0.21-0.22 m and map
+# error p95 0.28-0.29 m; telling the faces apart, 0.061-0.080 m and 0.044-0.083 m (seed 1:
+# 0.02 % / 0.080 m / 0.083 m).
 world: ../../sim/worlds/stairwell_two_storey.xml
 environment: indoor
 seed: 1
