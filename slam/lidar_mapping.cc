@@ -334,7 +334,7 @@ void LidarMapping::Insert(const ProjectedSweep& sweep, const Pose3& T_world_body
   for (const Eigen::Vector3d& p : sweep.edges) edges.points.push_back(T_world_body * p);
   for (const Eigen::Vector3d& p : sweep.planes) planes.points.push_back(T_world_body * p);
   for (const Eigen::Vector3d& v : sweep.plane_views) {
-    planes.views.push_back(T_world_body.linear() * v);
+    planes.views.push_back((T_world_body.linear() * v).cast<float>());
   }
   SeenPoints kept;
   edge_map_.Add(edges, &kept);

@@ -10,7 +10,7 @@ void LocalMap::Update(const VoxelMap& map, const SeenPoints& added,
   std::vector<Eigen::Vector3d>& recent_points = recent_seen_.points;
   recent_points.insert(recent_points.end(), added.points.begin(), added.points.end());
   recent_seen_.views.insert(recent_seen_.views.end(), added.views.begin(), added.views.end());
-  recent_seen_.views.resize(recent_points.size(), Eigen::Vector3d::Zero());
+  recent_seen_.views.resize(recent_points.size(), Eigen::Vector3f::Zero());
   const bool moved = (centre_world - base_centre_world_).norm() > config_.margin_m;
   const bool grown =
       static_cast<double>(recent_points.size()) > config_.regrow_fraction * base_.size() ||
@@ -42,11 +42,11 @@ int LocalMap::Nearest(const Eigen::Vector3d& q, int k, double max_distance_m,
   for (; n < k && (i < nb || j < nr); ++n) {
     if (j == nr || (i < nb && base_d2[i] <= recent_d2[j])) {
       points[n] = base_.points()[base_found[i]];
-      if (views) views[n] = base_views_[base_found[i]];
+      if (views) views[n] = base_views_[base_found[i]].cast<double>();
       squared_distances_m2[n] = base_d2[i++];
     } else {
       points[n] = recent_.points()[recent_found[j]];
-      if (views) views[n] = recent_seen_.views[recent_found[j]];
+      if (views) views[n] = recent_seen_.views[recent_found[j]].cast<double>();
       squared_distances_m2[n] = recent_d2[j++];
     }
   }

@@ -50,7 +50,7 @@ class LocalMap {
  private:
   LocalMapConfig config_;
   KdTree base_, recent_;
-  std::vector<Eigen::Vector3d> base_views_;  // by base_'s point index
+  std::vector<Eigen::Vector3f> base_views_;  // by base_'s point index
   SeenPoints recent_seen_;                   // recent_'s points, by index, and their views
   Eigen::Vector3d base_centre_world_ = Eigen::Vector3d::Zero();
   int base_builds_ = 0;

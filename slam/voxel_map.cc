@@ -88,13 +88,12 @@ int VoxelMap::Add(const SeenPoints& seen_world, SeenPoints* kept) {
     if (!voxels_.insert(VoxelKey(p, config_.voxel_m)).second) continue;
     Cube& cube = cubes_[VoxelKey(p, config_.cube_m)];
     cube.points.push_back(p.cast<float>());
-    cube.views.push_back(viewed ? Eigen::Vector3f(seen_world.views[i].cast<float>())
-                                : Eigen::Vector3f::Zero());
+    cube.views.push_back(viewed ? seen_world.views[i] : Eigen::Vector3f::Zero());
     // Read back from the map itself: with a local `Vector3f stored = p.cast<float>()`, GCC 12.2
     // at -O2 handed back p unrounded from `stored.cast<double>()` (local map test, brute force).
     if (kept) {
       kept->points.push_back(cube.points.back().cast<double>());
-      kept->views.push_back(cube.views.back().cast<double>());
+      kept->views.push_back(cube.views.back());
     }
     ++count;
   }
@@ -158,7 +157,7 @@ SeenPoints VoxelMap::Gather(const std::vector<Key>& sorted_cubes) const {
   for (Key key : sorted_cubes) {
     const Cube& cube = cubes_.at(key);
     for (const Eigen::Vector3f& p : cube.points) seen.points.push_back(p.cast<double>());
-    for (const Eigen::Vector3f& v : cube.views) seen.views.push_back(v.cast<double>());
+    seen.views.insert(seen.views.end(), cube.views.begin(), cube.views.end());
   }
   return seen;
 }

@@ -24,10 +24,11 @@ struct VoxelMapConfig {
 
 // Map points, each with the unit direction from it toward where the sensor saw it from (world
 // frame): which face of a surface the point lies on, so that the floor above a slab is not
-// taken for the ceiling below it. A zero view is unknown and takes either face.
+// taken for the ceiling below it. A zero view is unknown and takes either face. Views are kept in
+// single precision: which side of a surface is all they tell.
 struct SeenPoints {
   std::vector<Eigen::Vector3d> points;
-  std::vector<Eigen::Vector3d> views;  // one per point, or empty for all unknown
+  std::vector<Eigen::Vector3f> views;  // one per point, or empty for all unknown
 };
 
 // The key of the cell of edge cell_m holding p: equal keys, same cell, for cells within 2^20 of
@@ -72,7 +73,7 @@ class VoxelMap {
   };
 
   std::vector<Key> CubesNear(const Eigen::Vector3d& centre_world, double radius_m) const;
-  // A cube's points in insertion order, their views alongside, both rounded to float.
+  // A cube's points in insertion order, rounded to float, and their views alongside.
   struct Cube {
     std::vector<Eigen::Vector3f> points, views;
   };

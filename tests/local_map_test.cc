@@ -85,7 +85,7 @@ TEST_CASE("the local map answers as brute force over the map, sweep after sweep"
     // Each point's view is a function of the point, so the view that comes back with a found
     // point tells whether it travelled with that point through both trees and their rebuilds.
     SeenPoints seen{RandomPoints(rng, at, 4.0, 600), {}};
-    for (const Eigen::Vector3d& p : seen.points) seen.views.push_back(ViewOf(p));
+    for (const Eigen::Vector3d& p : seen.points) seen.views.push_back(ViewOf(p).cast<float>());
     SeenPoints kept;
     map.Add(seen, &kept);
     local.Update(map, kept, at);

@@ -219,7 +219,7 @@ TEST_CASE("bad configs are rejected naming the field", "[slam]") {
 
 TEST_CASE("each kept point keeps its own view, and points of unknown view have none", "[slam]") {
   VoxelMap map(VoxelMapConfig{});
-  const Eigen::Vector3d up(0, 0, 1), east(1, 0, 0);
+  const Eigen::Vector3f up(0, 0, 1), east(1, 0, 0);
   SeenPoints kept;
   // The second point falls in the first one's voxel: dropped, and its view with it.
   CHECK(map.Add(SeenPoints{{{0.01, 0.01, 0.01}, {0.02, 0.02, 0.02}, {0.51, 0.01, 0.01}},
@@ -231,6 +231,6 @@ TEST_CASE("each kept point keeps its own view, and points of unknown view have n
   CHECK(map.Add({{0.91, 0.01, 0.01}}) == 1);
   const SeenPoints near = map.PointsNear({0, 0, 0}, 10.0);
   REQUIRE(near.points.size() == 3);
-  CHECK(near.views == std::vector<Eigen::Vector3d>{up, east, Eigen::Vector3d::Zero()});
+  CHECK(near.views == std::vector<Eigen::Vector3f>{up, east, Eigen::Vector3f::Zero()});
   CHECK_THROWS_AS(map.Add(SeenPoints{{{2.0, 0.0, 0.0}}, {up, up}}), std::invalid_argument);
 }
