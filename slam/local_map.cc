@@ -4,13 +4,26 @@
 #include <utility>
 
 namespace nodlab::slam {
+namespace {
+
+// Empty views are all unknown (the edge map's).
+Eigen::Vector3d ViewOf(const std::vector<Eigen::Vector3f>& views, int index) {
+  if (views.empty()) return Eigen::Vector3d::Zero();
+  return views[index].cast<double>();
+}
+
+}  // namespace
 
 void LocalMap::Update(const VoxelMap& map, const SeenPoints& added,
                       const Eigen::Vector3d& centre_world) {
   std::vector<Eigen::Vector3d>& recent_points = recent_seen_.points;
+  std::vector<Eigen::Vector3f>& recent_views = recent_seen_.views;
+  if (!added.views.empty()) {
+    recent_views.resize(recent_points.size(), Eigen::Vector3f::Zero());
+    recent_views.insert(recent_views.end(), added.views.begin(), added.views.end());
+  }
   recent_points.insert(recent_points.end(), added.points.begin(), added.points.end());
-  recent_seen_.views.insert(recent_seen_.views.end(), added.views.begin(), added.views.end());
-  recent_seen_.views.resize(recent_points.size(), Eigen::Vector3f::Zero());
+  if (!recent_views.empty()) recent_views.resize(recent_points.size(), Eigen::Vector3f::Zero());
   const bool moved = (centre_world - base_centre_world_).norm() > config_.margin_m;
   const bool grown =
       static_cast<double>(recent_points.size()) > config_.regrow_fraction * base_.size() ||
@@ -42,11 +55,11 @@ int LocalMap::Nearest(const Eigen::Vector3d& q, int k, double max_distance_m,
   for (; n < k && (i < nb || j < nr); ++n) {
     if (j == nr || (i < nb && base_d2[i] <= recent_d2[j])) {
       points[n] = base_.points()[base_found[i]];
-      if (views) views[n] = base_views_[base_found[i]].cast<double>();
+      if (views) views[n] = ViewOf(base_views_, base_found[i]);
       squared_distances_m2[n] = base_d2[i++];
     } else {
       points[n] = recent_.points()[recent_found[j]];
-      if (views) views[n] = recent_seen_.views[recent_found[j]].cast<double>();
+      if (views) views[n] = ViewOf(recent_seen_.views, recent_found[j]);
       squared_distances_m2[n] = recent_d2[j++];
     }
   }

@@ -50,8 +50,9 @@ class LocalMap {
  private:
   LocalMapConfig config_;
   KdTree base_, recent_;
-  std::vector<Eigen::Vector3f> base_views_;  // by base_'s point index
-  SeenPoints recent_seen_;                   // recent_'s points, by index, and their views
+  // By base_'s / recent_'s point index; empty when no point has a view.
+  std::vector<Eigen::Vector3f> base_views_;
+  SeenPoints recent_seen_;
   Eigen::Vector3d base_centre_world_ = Eigen::Vector3d::Zero();
   int base_builds_ = 0;
 };

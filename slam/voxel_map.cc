@@ -87,13 +87,19 @@ int VoxelMap::Add(const SeenPoints& seen_world, SeenPoints* kept) {
     if (!InBound(p, config_.bound_m)) continue;
     if (!voxels_.insert(VoxelKey(p, config_.voxel_m)).second) continue;
     Cube& cube = cubes_[VoxelKey(p, config_.cube_m)];
+    // A cube holds views only once one of its points has one: the edge map's have none.
+    if (viewed) {
+      cube.views.resize(cube.points.size(), Eigen::Vector3f::Zero());
+      cube.views.push_back(seen_world.views[i]);
+    } else if (!cube.views.empty()) {
+      cube.views.push_back(Eigen::Vector3f::Zero());
+    }
     cube.points.push_back(p.cast<float>());
-    cube.views.push_back(viewed ? seen_world.views[i] : Eigen::Vector3f::Zero());
     // Read back from the map itself: with a local `Vector3f stored = p.cast<float>()`, GCC 12.2
     // at -O2 handed back p unrounded from `stored.cast<double>()` (local map test, brute force).
     if (kept) {
       kept->points.push_back(cube.points.back().cast<double>());
-      kept->views.push_back(cube.views.back());
+      if (viewed) kept->views.push_back(cube.views.back());
     }
     ++count;
   }
@@ -150,14 +156,21 @@ std::vector<VoxelMap::Key> VoxelMap::CubesNear(const Eigen::Vector3d& centre_wor
 
 SeenPoints VoxelMap::Gather(const std::vector<Key>& sorted_cubes) const {
   size_t count = 0;
-  for (Key key : sorted_cubes) count += cubes_.at(key).points.size();
+  bool viewed = false;
+  for (Key key : sorted_cubes) {
+    const Cube& cube = cubes_.at(key);
+    count += cube.points.size();
+    viewed = viewed || !cube.views.empty();
+  }
   SeenPoints seen;
   seen.points.reserve(count);
-  seen.views.reserve(count);
+  if (viewed) seen.views.reserve(count);
   for (Key key : sorted_cubes) {
     const Cube& cube = cubes_.at(key);
     for (const Eigen::Vector3f& p : cube.points) seen.points.push_back(p.cast<double>());
+    if (!viewed) continue;
     seen.views.insert(seen.views.end(), cube.views.begin(), cube.views.end());
+    seen.views.resize(seen.points.size(), Eigen::Vector3f::Zero());
   }
   return seen;
 }

@@ -48,7 +48,7 @@ class VoxelMap {
   // Adds world-frame points; the first point to fall in a voxel (in argument order, then call
   // order) is kept and later ones in that voxel are dropped, as are points outside the bound and
   // non-finite ones. Returns how many points were kept; `kept`, if given, gets them as stored,
-  // with their views.
+  // with their views if seen_world has views.
   int Add(const SeenPoints& seen_world, SeenPoints* kept = nullptr);
   // The same for points of unknown view.
   int Add(const std::vector<Eigen::Vector3d>& points_world,
@@ -56,7 +56,7 @@ class VoxelMap {
 
   // The points of every cube whose centre is within radius_m of centre_world (by cube-centre
   // distance, so points up to radius_m + cube_m * sqrt(3) / 2 away may come back, and some
-  // points nearer than radius_m may not).
+  // points nearer than radius_m may not). Views are empty when none of those points has one.
   SeenPoints PointsNear(const Eigen::Vector3d& centre_world, double radius_m) const;
   std::vector<Eigen::Vector3d> AllPoints() const;
 
@@ -73,7 +73,8 @@ class VoxelMap {
   };
 
   std::vector<Key> CubesNear(const Eigen::Vector3d& centre_world, double radius_m) const;
-  // A cube's points in insertion order, rounded to float, and their views alongside.
+  // A cube's points in insertion order, rounded to float, and their views alongside (empty while
+  // none of its points has a view).
   struct Cube {
     std::vector<Eigen::Vector3f> points, views;
   };

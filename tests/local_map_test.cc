@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <random>
+#include <set>
 #include <vector>
 
 #include "slam/kd_tree.h"
@@ -35,6 +36,12 @@ std::vector<double> BruteForce(const std::vector<Eigen::Vector3d>& points, const
   if (static_cast<int>(d2.size()) > k) d2.resize(k);
   return d2;
 }
+
+struct Lexicographic {
+  bool operator()(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+    return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+  }
+};
 
 // A unit vector that varies with the point (toward a far-off spot).
 Eigen::Vector3d ViewOf(const Eigen::Vector3d& p) {
@@ -77,17 +84,27 @@ TEST_CASE("the local map answers as brute force over the map, sweep after sweep"
   config.radius_m = 30.0;
   config.margin_m = 4.0;
   config.small_map_points = 500;
+  // At 100 the recent tree holds every sweep between the moves' rebuilds, known views and
+  // unknown ones together.
+  config.regrow_fraction = GENERATE(0.1, 100.0);
   LocalMap local(config);
+  std::set<Eigen::Vector3d, Lexicographic> unknown;  // points added without a view
   // A vehicle moving 1 m per sweep along x, each sweep adding points around it: the base tree is
   // rebuilt now and then (moved or grown), the recent tree every sweep.
   for (int sweep = 0; sweep < 25; ++sweep) {
     const Eigen::Vector3d at(sweep * 1.0, 0.0, 0.0);
     // Each point's view is a function of the point, so the view that comes back with a found
     // point tells whether it travelled with that point through both trees and their rebuilds.
+    // Every fourth sweep, the first included, brings points of unknown view, which must come
+    // back as zero wherever trees of known and unknown views meet.
     SeenPoints seen{RandomPoints(rng, at, 4.0, 600), {}};
-    for (const Eigen::Vector3d& p : seen.points) seen.views.push_back(ViewOf(p).cast<float>());
+    const bool viewed = sweep % 4 != 0;
+    if (viewed) {
+      for (const Eigen::Vector3d& p : seen.points) seen.views.push_back(ViewOf(p).cast<float>());
+    }
     SeenPoints kept;
     map.Add(seen, &kept);
+    if (!viewed) unknown.insert(kept.points.begin(), kept.points.end());
     local.Update(map, kept, at);
     const std::vector<Eigen::Vector3d> all = map.AllPoints();
     REQUIRE(local.size() == all.size());  // every cube is within 30 m here
@@ -100,13 +117,16 @@ TEST_CASE("the local map answers as brute force over the map, sweep after sweep"
       for (int i = 0; i < n; ++i) {
         CHECK(d2[i] == truth[i]);
         CHECK(SquaredDistance(found[i], q) == d2[i]);
-        CHECK((views[i] - ViewOf(found[i])).norm() < 1e-5);  // float storage
+        const bool known = unknown.count(found[i]) == 0;
+        const Eigen::Vector3d view = known ? ViewOf(found[i]) : Eigen::Vector3d::Zero();
+        CHECK((views[i] - view).norm() < 1e-5);  // float storage
       }
     }
   }
-  // Moved 24 m with a 4 m margin: rebuilt at least 6 times, but far from every sweep.
-  CHECK(local.base_builds() >= 6);
-  CHECK(local.base_builds() < 20);
+  // Moved 24 m with a 4 m margin: rebuilt every fifth sweep at least, and, when grown, far from
+  // every sweep.
+  CHECK(local.base_builds() >= 5);
+  CHECK(local.base_builds() < (config.regrow_fraction < 1.0 ? 20 : 6));
 }
 
 TEST_CASE("the local map leaves out cubes far from the vehicle", "[slam]") {

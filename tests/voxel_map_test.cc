@@ -234,3 +234,24 @@ TEST_CASE("each kept point keeps its own view, and points of unknown view have n
   CHECK(near.views == std::vector<Eigen::Vector3f>{up, east, Eigen::Vector3f::Zero()});
   CHECK_THROWS_AS(map.Add(SeenPoints{{{2.0, 0.0, 0.0}}, {up, up}}), std::invalid_argument);
 }
+
+TEST_CASE("a map whose points have no views returns none, and views line up once some do",
+          "[slam]") {
+  VoxelMap map(VoxelMapConfig{});
+  const Eigen::Vector3f up(0, 0, 1);
+  // Two cubes (10 m) of unknown views, as the edge map's.
+  SeenPoints kept;
+  CHECK(map.Add(SeenPoints{{{1.0, 1.0, 1.0}, {21.0, 1.0, 1.0}}, {}}, &kept) == 2);
+  CHECK(kept.points.size() == 2);
+  CHECK(kept.views.empty());
+  CHECK(map.PointsNear({0, 0, 0}, 50.0).views.empty());
+  // A viewed point joins the first cube after its unknown one, then an unknown one after it.
+  CHECK(map.Add(SeenPoints{{{2.0, 1.0, 1.0}}, {up}}) == 1);
+  CHECK(map.Add({{3.0, 1.0, 1.0}}) == 1);
+  const SeenPoints near = map.PointsNear({0, 0, 0}, 50.0);
+  REQUIRE(near.points.size() == 4);
+  CHECK(near.points[1] == Eigen::Vector3d(2.0, 1.0, 1.0));
+  const Eigen::Vector3f zero = Eigen::Vector3f::Zero();
+  CHECK(near.views == std::vector<Eigen::Vector3f>{zero, up, zero, zero});
+  CHECK(map.PointsNear({25, 5, 5}, 1.0).views.empty());
+}
