@@ -59,6 +59,9 @@ void BindImu(ConfigSchema* c, sensors::ImuConfig* i, sensors::VibrationConfig* v
             "correlation time of the roll and pitch error [s]");
   c->Number("imu.yaw_random_walk", &i->yaw_random_walk_rad_per_rts, 0.0, 1.0,
             "heading error random walk of the attitude estimate [rad/sqrt(s)]");
+  c->Number("imu.gyro_scale_error", &i->gyro_scale_error, 0.0, 0.2,
+            "per-axis sigma of the gyro's scale-factor error, drawn once; the attitude's heading "
+            "keeps it for every turn (MPU-6000: +-3 %) [fraction]");
   c->Flag("imu.white_noise", &i->white_noise, "gyro and accelerometer white noise");
   c->Flag("imu.bias", &i->bias, "turn-on bias and bias random walk");
   c->Flag("imu.attitude_error", &i->attitude_error, "error of the attitude estimate");

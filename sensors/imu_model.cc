@@ -25,6 +25,19 @@ void Validate(const ImuConfig& c) {
   Require(c.tilt_error_rad >= 0.0, "tilt_error_rad", ">= 0");
   Require(c.tilt_correlation_time_s > 0.0, "tilt_correlation_time_s", "> 0");
   Require(c.yaw_random_walk_rad_per_rts >= 0.0, "yaw_random_walk_rad_per_rts", ">= 0");
+  Require(c.gyro_scale_error >= 0.0 && c.gyro_scale_error < 1.0, "gyro_scale_error",
+          ">= 0 and < 1");
+}
+
+// The scale factors' own stream: drawing them from the main one would shift every later draw,
+// so that a seed's noise, bias and attitude-error paths would change with the scale's sigma.
+Eigen::Vector3d DrawScaleError(double sigma, uint64_t seed) {
+  std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const double x = normal(rng);
+  const double y = normal(rng);
+  const double z = normal(rng);
+  return sigma * Eigen::Vector3d(x, y, z);
 }
 
 }  // namespace
@@ -32,6 +45,7 @@ void Validate(const ImuConfig& c) {
 ImuModel::ImuModel(const ImuConfig& config, uint64_t seed) : config_(config), rng_(seed) {
   Validate(config);
   period_s_ = 1.0 / config.rate_hz;
+  gyro_scale_error_ = DrawScaleError(config.gyro_scale_error, seed);
   gyro_bias_radps_ = Gaussian3(config.gyro_turn_on_bias_radps);
   accel_bias_mps2_ = Gaussian3(config.accel_turn_on_bias_mps2);
   // Start the Gauss-Markov tilt in its stationary distribution, so sigma holds from t = 0.
@@ -89,10 +103,14 @@ ImuSample ImuModel::Emit(double t_s, const Eigen::Quaterniond& q_world_body_true
   const Eigen::Vector3d accel_noise =
       Gaussian3(config_.accel_noise_density_mps2_per_rthz / std::sqrt(period_s_));
   AdvanceErrors();
+  // The estimator's heading integrates the scaled rates; the tilt's share is corrected by gravity.
+  const Eigen::Vector3d angle_error_rad = gyro_scale_error_.cwiseProduct(angle_sum_rad_);
+  yaw_error_rad_ += (q_world_body_true * angle_error_rad).z();
 
   ImuSample sample;
   sample.t_s = t_s;
-  sample.gyro_radps = angle_sum_rad_ / accumulated_s_;
+  sample.gyro_radps =
+      (Eigen::Vector3d::Ones() + gyro_scale_error_).cwiseProduct(angle_sum_rad_ / accumulated_s_);
   sample.accel_mps2 = velocity_sum_mps_ / accumulated_s_;
   if (config_.white_noise) {
     sample.gyro_radps += gyro_noise;

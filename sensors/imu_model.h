@@ -64,6 +64,14 @@ struct ImuConfig {
   // Heading error random walk [rad/sqrt(s)]: the estimate drifts about world z without a
   // magnetometer fix (assumed).
   double yaw_random_walk_rad_per_rts = 1.0e-3;
+  // Per-axis sigma of the gyro's scale-factor error, drawn once [fraction of the rate]. The
+  // MPU-6000 datasheet gives a sensitivity tolerance of +-3 % at 25 C and +-2 % over temperature,
+  // and PX4 and ArduPilot calibrate only the gyro's offsets, so a real unit's rates are off by up
+  // to a few percent. The attitude estimate integrates them: gravity corrects the tilt, but
+  // without a magnetometer fix the heading keeps the scale error of every turn. 0 by default, so
+  // that figures stay comparable with runs before it was modelled; 0.01 is a unit within its
+  // tolerance at 3 sigma. Drawn from a stream of its own, so it moves no other error's path.
+  double gyro_scale_error = 0.0;
   // Switches, so each effect can be turned off for tests and ablations.
   bool white_noise = true;
   bool bias = true;  // turn-on bias and its random walk
@@ -73,7 +81,8 @@ struct ImuConfig {
 class ImuModel {
  public:
   // Throws std::invalid_argument, naming the field, for a rate <= 0, a negative sigma or a
-  // correlation time <= 0. All randomness comes from one stream seeded with `seed`.
+  // correlation time <= 0. All randomness but the scale factors' comes from one stream seeded
+  // with `seed`.
   ImuModel(const ImuConfig& config, uint64_t seed);
 
   // Takes the next physics step (contiguous with the previous one; the run starts at t = 0) and
@@ -85,6 +94,9 @@ class ImuModel {
   std::optional<ImuSample> Add(const ImuTruth& truth);
 
   const ImuConfig& config() const { return config_; }
+  // The gyro's scale-factor error per body axis, drawn at construction: it reads (1 + s) times
+  // the true rate.
+  const Eigen::Vector3d& gyro_scale_error() const { return gyro_scale_error_; }
 
  private:
   double SampleTime(int64_t k) const { return static_cast<double>(k) / config_.rate_hz; }
@@ -108,6 +120,7 @@ class ImuModel {
   Eigen::Vector3d velocity_sum_mps_ = Eigen::Vector3d::Zero();
   double accumulated_s_ = 0.0;
 
+  Eigen::Vector3d gyro_scale_error_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d gyro_bias_radps_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_bias_mps2_ = Eigen::Vector3d::Zero();
   double roll_error_rad_ = 0.0;
