@@ -125,6 +125,8 @@ void SlamSession::Finish(const std::string& out_dir) {
                             {"map_edge_points", loam_->mapping().edge_map().size()},
                             {"map_plane_points", loam_->mapping().plane_map().size()},
                             {"accel_bias_mps2", {b.x(), b.y(), b.z()}},
+                            {"heading_scale_error", loam_->heading_scale().scale_error()},
+                            {"heading_scale_sigma", loam_->heading_scale().sigma()},
                             {"events", events}};
   std::ofstream out(out_dir + "/slam.json");
   out << j.dump(2) << "\n";

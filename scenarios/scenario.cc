@@ -81,6 +81,11 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
           "compensator part (i): IMU attitude de-skews rotation within each sweep");
   c->Flag("slam.imu_acceleration", &k.imu.acceleration,
           "compensator part (ii): integrated acceleration removes translational distortion");
+  c->Flag("slam.heading_scale", &k.heading_scale.enabled,
+          "learn the gyro's scale-factor error in the IMU's heading where the map sees the turn, "
+          "and take it out");
+  c->Number("slam.heading_scale_sigma", &k.heading_scale.initial_sigma, 1e-6, 1.0,
+            "sigma of that scale error before any turn [fraction]");
   c->Flag("slam.accel_bias", &k.accel_bias.enabled,
           "learn the accelerometer's bias where the map sees the motion; remove it from the "
           "motion prior");

@@ -7,6 +7,7 @@ add_library(nodlab_slam
   accel_bias_estimator.cc
   accel_filter.cc
   feature_extractor.cc
+  heading_scale_estimator.cc
   imu_compensator.cc
   kd_tree.cc
   lidar_mapping.cc

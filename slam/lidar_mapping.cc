@@ -201,6 +201,13 @@ Eigen::Matrix3d TurnInformation(const Eigen::Vector3d& sigma_rad, double heading
 
 }  // namespace
 
+// What one unit of a prior's information weighs against that many correspondences' squared
+// residuals: they count as effective_correspondences independent ones of feature_sigma_m each.
+double LidarMapping::PriorScale(size_t correspondences) const {
+  return static_cast<double>(correspondences) / config_.effective_correspondences *
+         config_.feature_sigma_m * config_.feature_sigma_m;
+}
+
 // The priors on [e; x], weighed against the correspondences. The start correction's rotation is
 // held at the previous sweep's end and, with the autopilot's up g, its tilt toward g: with u the
 // estimate's up in the body at the start, a correction e turns it to u - e x u, so the tilt
@@ -208,8 +215,7 @@ Eigen::Matrix3d TurnInformation(const Eigen::Vector3d& sigma_rad, double heading
 // turns about u are held apart from their tilt: the heading is the autopilot's better half.
 LidarMapping::Prior LidarMapping::PriorFor(size_t correspondences, const Pose3& T_world_start,
                                            const MotionPrior& prior) const {
-  const double scale = static_cast<double>(correspondences) / config_.effective_correspondences *
-                       config_.feature_sigma_m * config_.feature_sigma_m;
+  const double scale = PriorScale(correspondences);
   Vector12d sigma;
   sigma.head<3>().setConstant(config_.start_sigma_rad);
   sigma.segment<3>(3).setConstant(config_.start_sigma_m);
@@ -314,13 +320,20 @@ Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, double t0_s, do
   if (!r.registered) ex = guess;
   // The last round's matches at the solution: cheaper than matching again, and as comparable
   // between starts.
+  const Eigen::Vector3d up = T_world_start.linear().transpose() * Eigen::Vector3d::UnitZ();
+  double turn_information = 0.0;
   for (const Correspondence& c : last) {
-    if (std::abs(SweepResidual(c, ex, nullptr)) >= 0.05) continue;
+    Eigen::Matrix<double, 1, 12> J;
+    if (std::abs(SweepResidual(c, ex, &J)) >= 0.05) continue;
+    turn_information += std::pow(J.segment<3>(6).dot(up), 2);
     ++r.close_matches;
     const Eigen::Matrix3d along = c.axis * c.axis.transpose();
     r.translation_information += c.kind == Correspondence::Kind::kPlane
                                      ? along
                                      : Eigen::Matrix3d(Eigen::Matrix3d::Identity() - along);
+  }
+  if (turn_information > 0.0) {
+    r.turn_sigma_rad = std::sqrt(PriorScale(last.size()) / turn_information);
   }
   if (report) *report = r;
   return ex;

@@ -142,6 +142,10 @@ struct MappingReport {
   // the sum of n n^T over plane matches and of (I - d d^T) over line matches (unit normal n,
   // direction d). An eigenvalue is how many matches' worth constrain its direction.
   Eigen::Matrix3d translation_information = Eigen::Matrix3d::Zero();
+  // The sigma of the motion's turn about the world's up as those close matches alone fix it,
+  // weighed as the priors weigh them (0: they do not) [rad]: what the map says of the heading
+  // apart from the autopilot's.
+  double turn_sigma_rad = 0.0;
   LmReport lm;
 };
 
@@ -188,6 +192,7 @@ class LidarMapping {
     Matrix12d information;
     Vector12d mean;
   };
+  double PriorScale(size_t correspondences) const;
   Prior PriorFor(size_t correspondences, const Pose3& T_world_start,
                  const MotionPrior& prior) const;
   struct Nearby {

@@ -23,12 +23,36 @@ Loam::Loam(const SlamConfig& config, const sensors::LidarMount& mount,
       odometry_(config.odometry),
       mapping_(config.mapping),
       bias_(config.accel_bias),
+      heading_scale_(config.heading_scale),
       T_world_sweep_start_(T_world_body_start),
       worker_(config.threaded_mapping ? std::make_unique<MappingWorker>(mapping_) : nullptr) {}
 
 void Loam::AddImu(const sensors::ImuSample& sample) {
-  imu_.Add(sample);
+  if (UsesImuHeading()) {
+    sensors::ImuSample corrected = sample;
+    corrected.q_world_body = heading_scale_.Correct(sample.q_world_body);
+    imu_.Add(corrected);
+  } else {
+    imu_.Add(sample);
+  }
   Process();
+}
+
+// The share of a sweep's turn its heading's sigma grows by: the learnt scale's sigma where it is
+// learnt, else the configured share.
+double Loam::HeadingSigmaPerTurn() const {
+  if (!UsesImuHeading()) return 0.0;
+  const HeadingScaleConfig& learnt = heading_scale_.config();
+  if (!learnt.enabled) return config_.motion_sigma_imu_heading_per_turn;
+  return std::hypot(learnt.unmodelled_per_turn, heading_scale_.sigma());
+}
+
+// Whether the sweeps' heading is held to the autopilot's: with its orientation, unless the
+// heading's sigmas are both 0.
+bool Loam::UsesImuHeading() const {
+  return config_.use_imu && config_.imu.orientation &&
+         (config_.motion_sigma_imu_heading_rad > 0.0 ||
+          config_.motion_sigma_imu_heading_per_turn > 0.0);
 }
 
 void Loam::AddServo(const sensors::ServoSample& sample) {
@@ -109,9 +133,8 @@ MotionPrior Loam::Predict(double t1_s, const ImuSweep& imu) const {
   const double m = with_imu ? config_.motion_sigma_imu_m : config_.motion_sigma_m;
   prior.sigma << rad, rad, rad, m, m, m;
   if (with_imu && config_.imu.orientation) {
-    prior.heading_sigma_rad =
-        std::hypot(config_.motion_sigma_imu_heading_rad,
-                   config_.motion_sigma_imu_heading_per_turn * imu.end_rotation().norm());
+    prior.heading_sigma_rad = std::hypot(config_.motion_sigma_imu_heading_rad,
+                                         HeadingSigmaPerTurn() * imu.end_rotation().norm());
   }
   return prior;
 }
@@ -270,11 +293,28 @@ void Loam::TakeMapping(const MappingJob& job) {
     bias_.Update(job.t1_s - job.t0_s, x.tail<3>() - job.prior.mean.tail<3>(), job.prior_per_bias,
                  report.translation_information);
   }
+  if (report.registered && stats_.sweeps > 1 && job.imu.active() && UsesImuHeading()) {
+    LearnHeadingScale(job);
+  }
   // The next sweep starts where this one ended, in the body frame at t1.
   CarryVelocity(x, job.t1_s - job.t0_s, job.imu);
   last_motion_ = x;
   last_duration_s_ = job.t1_s - job.t0_s;
   T_world_sweep_start_ = job.T_world_end;
+}
+
+// The map's own turn: the mapped one is the prior's and the map's weighed by their sigmas, so
+// the map's is the mapped turn moved away from the prior's by their variances' ratio.
+void Loam::LearnHeadingScale(const MappingJob& job) {
+  const double map_sigma_rad = job.report.turn_sigma_rad;
+  const double prior_sigma_rad = job.prior.heading_sigma_rad;
+  if (!(map_sigma_rad > 0.0 && prior_sigma_rad > 0.0)) return;
+  const Eigen::Matrix3d R_world_start = job.T_world_start.linear();
+  const double imu_turn_rad = (R_world_start * job.prior.mean.head<3>()).z();
+  const double mapped_turn_rad = (R_world_start * job.ex.tail<6>().head<3>()).z();
+  const double map_turn_rad = mapped_turn_rad + (mapped_turn_rad - imu_turn_rad) *
+                                                    std::pow(map_sigma_rad / prior_sigma_rad, 2);
+  heading_scale_.Update(job.t1_s - job.t0_s, imu_turn_rad, map_turn_rad, map_sigma_rad);
 }
 
 // Threaded mode: takes up the worker's answer once it is there (or waits for it).

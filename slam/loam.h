@@ -27,6 +27,7 @@
 #include "slam/accel_bias_estimator.h"
 #include "slam/feature_extractor.h"
 #include "slam/frames.h"
+#include "slam/heading_scale_estimator.h"
 #include "slam/imu_compensator.h"
 #include "slam/lidar_mapping.h"
 #include "slam/lidar_odometry.h"
@@ -46,6 +47,9 @@ struct SlamConfig {
   ImuCompensatorConfig imu;
   // The accelerometer's bias, learnt where the map sees the motion and removed from the prior.
   AccelBiasConfig accel_bias;
+  // The gyro's scale-factor error in the autopilot's heading, learnt where the map sees the turn
+  // and taken out of the attitude (with the IMU's orientation only; off by default).
+  HeadingScaleConfig heading_scale;
   // Use the IMU compensator at all; false is LOAM alone (constant-velocity de-skew).
   bool use_imu = true;
   // Odometry runs every this many scan lines (10 = 4 Hz at 40 scans/s), and at each sweep's end.
@@ -64,7 +68,8 @@ struct SlamConfig {
   // tilt [rad]: the autopilot's heading walks by about 1e-3 rad a second (sensors/imu_model.h)
   // where its tilt error changes by 0.002, and the map corrects the tilt through gravity anyway.
   // Plus this share of the sweep's turn, for a gyro's scale-factor error (the MPU-6000's is up
-  // to 3 % and autopilots calibrate only its offsets; the simulated gyro has none).
+  // to 3 % and autopilots calibrate only its offsets; the simulated gyro has none unless asked),
+  // unless the scale is learnt (heading_scale), whose sigma then takes its place.
   double motion_sigma_imu_heading_rad = 0.0015;
   double motion_sigma_imu_heading_per_turn = 0.01;
   double motion_sigma_m = 0.5;
@@ -129,6 +134,7 @@ class Loam {
   const SlamStats& stats() const { return stats_; }
   // The accelerometer bias the prior removes [m/s^2], body frame.
   const Eigen::Vector3d& accel_bias_mps2() const { return bias_.bias_mps2(); }
+  const HeadingScaleEstimator& heading_scale() const { return heading_scale_; }
   // The map. In the threaded mode, read it only after Finish(): the worker may be adding to it.
   const LidarMapping& mapping() const {
     assert(!(worker_ && worker_->in_flight()) && "the worker may be adding to the map");
@@ -145,8 +151,11 @@ class Loam {
   void StartProvisionally(const MappingJob& job);
   void TakeMapping(const MappingJob& job);
   void CollectFinishedMapping(bool wait);
+  void LearnHeadingScale(const MappingJob& job);
   void StartNextSweep(double t_s);
   ImuSweep ImuFor(double t0_s, double t1_s) const;
+  bool UsesImuHeading() const;
+  double HeadingSigmaPerTurn() const;
   Vector6d Guess(double t_s, const ImuSweep& imu, const MotionPrior& predicted) const;
   MotionPrior Predict(double t1_s, const ImuSweep& imu) const;
   Vector6d WithImuRotation(const Vector6d& x, const ImuSweep& imu) const;
@@ -172,6 +181,7 @@ class Loam {
   // How velocity_mps_ would change per m/s^2 more of the bias estimate [s].
   Eigen::Matrix3d velocity_per_bias_ = Eigen::Matrix3d::Zero();
   AccelBiasEstimator bias_;
+  HeadingScaleEstimator heading_scale_;
   double partial_t_s_ = 0.0;
   Pose3 T_world_sweep_start_;  // mapping pose of the body at the sweep's start
 

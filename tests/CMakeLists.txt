@@ -14,6 +14,7 @@ add_executable(nodlab_tests
   mapping_faces_test.cc
   reversal_vibration_test.cc
   accel_bias_estimator_test.cc
+  heading_scale_estimator_test.cc
   accel_filter_test.cc
   atomic_file_test.cc
   config_schema_test.cc
