@@ -69,6 +69,24 @@ TEST_CASE("gate: up a held-out floor's stair hall to its upper storey meets its 
   CheckGate("scenarios/gates/heldout_stairwell.yaml");
 }
 
+TEST_CASE("gate: the shortened indoor loop with a gyro 5 % off in scale meets its budgets",
+          "[gate]") {
+  CheckGate("scenarios/gates/gyro_scale.yaml");
+}
+
+TEST_CASE("the gyro-scale gate fails when the scale is not learnt", "[gate]") {
+  test::TempDir dir;
+  const test::CliResult run =
+      test::RunNodlab({"run", test::SourcePath("scenarios/gates/gyro_scale.yaml"), "--out",
+                       dir.path(), "--set", "slam.heading_scale=false"});
+  INFO(run.out << run.err);
+  CHECK(run.exit_code == 4);
+  const nlohmann::json m = nlohmann::json::parse(test::ReadFile(dir.File("metrics.json")));
+  CHECK(m["loop_closure_drift_pct"].get<double>() > 1.0);
+  const nlohmann::json slam = nlohmann::json::parse(test::ReadFile(dir.File("slam.json")));
+  CHECK(slam["heading_scale_error"].get<double>() == 0.0);
+}
+
 TEST_CASE("gate: a regressed SLAM fails the room-turn gate with exit code 4", "[gate]") {
   test::TempDir dir;
   const test::CliResult run =
