@@ -1,11 +1,13 @@
 #include "slam/lidar_mapping.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include "slam/so3.h"
@@ -208,6 +210,30 @@ double LidarMapping::PriorScale(size_t correspondences) const {
          config_.feature_sigma_m * config_.feature_sigma_m;
 }
 
+// The sigma of the motion's turn about the world's up that the close matches give, with every
+// prior but the autopilot's heading: the marginal, as a round gallery's walls fix a turn about
+// the vehicle well only if its translation is held, and they hold a turn about the gallery's
+// centre not at all (with the turn's own information alone, the learnt scale fell 40 % short
+// there and was sure of it).
+double LidarMapping::MapTurnSigma(const Matrix12d& close_information, size_t correspondences,
+                                  const Pose3& T_world_start, const MotionPrior& prior) const {
+  if (!(prior.heading_sigma_rad > 0.0)) return 0.0;
+  const Prior p = PriorFor(correspondences, T_world_start, prior);
+  const Eigen::Vector3d up = T_world_start.linear().transpose() * Eigen::Vector3d::UnitZ();
+  Matrix12d information = close_information + p.information;
+  // The motion's turn about up as the priors hold it apart from the tilt: taken out, so that the
+  // turn is the map's (the start's stays held, as in the solve).
+  const double scale = PriorScale(correspondences);
+  const double heading_rad = prior.heading_sigma_rad;
+  information.block<3, 3>(6, 6) -= scale / (heading_rad * heading_rad) * up * up.transpose();
+  Vector12d turn = Vector12d::Zero();
+  turn.segment<3>(6) = up;
+  const Eigen::LDLT<Matrix12d> ldlt(information);
+  if (ldlt.info() != Eigen::Success) return 0.0;
+  const double variance = scale * turn.dot(ldlt.solve(turn));
+  return variance > 0.0 && std::isfinite(variance) ? std::sqrt(variance) : 0.0;
+}
+
 // The priors on [e; x], weighed against the correspondences. The start correction's rotation is
 // held at the previous sweep's end and, with the autopilot's up g, its tilt toward g: with u the
 // estimate's up in the body at the start, a correction e turns it to u - e x u, so the tilt
@@ -320,20 +346,19 @@ Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, double t0_s, do
   if (!r.registered) ex = guess;
   // The last round's matches at the solution: cheaper than matching again, and as comparable
   // between starts.
-  const Eigen::Vector3d up = T_world_start.linear().transpose() * Eigen::Vector3d::UnitZ();
-  double turn_information = 0.0;
+  Matrix12d close_information = Matrix12d::Zero();
   for (const Correspondence& c : last) {
     Eigen::Matrix<double, 1, 12> J;
     if (std::abs(SweepResidual(c, ex, &J)) >= 0.05) continue;
-    turn_information += std::pow(J.segment<3>(6).dot(up), 2);
+    close_information += J.transpose() * J;
     ++r.close_matches;
     const Eigen::Matrix3d along = c.axis * c.axis.transpose();
     r.translation_information += c.kind == Correspondence::Kind::kPlane
                                      ? along
                                      : Eigen::Matrix3d(Eigen::Matrix3d::Identity() - along);
   }
-  if (turn_information > 0.0) {
-    r.turn_sigma_rad = std::sqrt(PriorScale(last.size()) / turn_information);
+  if (r.close_matches > 0) {
+    r.turn_sigma_rad = MapTurnSigma(close_information, last.size(), T_world_start, prior);
   }
   if (report) *report = r;
   return ex;
