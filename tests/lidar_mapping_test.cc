@@ -304,7 +304,7 @@ Vector6d TurnAboutCentre(double angle_rad) {
 // from an odometry guess that turned only 0.7 of it and a prior whose heading is the IMU's (the
 // truth) but whose translation follows the guess (a carried velocity as short).
 double GalleryEndHeading(double turn_rad, double prior_heading_sigma_rad,
-                         double start_heading_sigma_rad) {
+                         double start_heading_sigma_rad, MappingReport* report_out = nullptr) {
   MappingConfig config;
   config.start_heading_sigma_rad = start_heading_sigma_rad;
   LidarMapping mapping(config);
@@ -329,11 +329,86 @@ double GalleryEndHeading(double turn_rad, double prior_heading_sigma_rad,
   MappingReport report;
   const Vector12d ex = mapping.Register(sweep, 0.0, 1.0, Pose3::Identity(), guess, prior, &report);
   REQUIRE(report.registered);
+  if (report_out) *report_out = report;
   const Eigen::Matrix3d R_end = (MotionToPose(ex.head<6>()) * MotionToPose(ex.tail<6>())).linear();
   return std::atan2(R_end(1, 0), R_end(0, 0));
 }
 
+// A box room 8 m x 6 m x 2.6 m about the body, which turns in place by turn_rad over the sweep:
+// the report of its registration from the truth, the heading held by the autopilot's.
+MappingReport RoomTurnReport(double turn_rad) {
+  LidarMapping mapping{MappingConfig{}};
+  const auto surfaces = [](std::mt19937_64* rng, int n) {
+    std::vector<Vector3d> out;
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const auto at = [&](int i, double u, double v) {
+      switch (i % 6) {
+        case 0:
+          return Vector3d(-4.0, -3.0 + 6.0 * u, -1.5 + 2.6 * v);
+        case 1:
+          return Vector3d(4.0, -3.0 + 6.0 * u, -1.5 + 2.6 * v);
+        case 2:
+          return Vector3d(-4.0 + 8.0 * u, -3.0, -1.5 + 2.6 * v);
+        case 3:
+          return Vector3d(-4.0 + 8.0 * u, 3.0, -1.5 + 2.6 * v);
+        case 4:
+          return Vector3d(-4.0 + 8.0 * u, -3.0 + 6.0 * v, -1.5);
+        default:
+          return Vector3d(-4.0 + 8.0 * u, -3.0 + 6.0 * v, 1.1);
+      }
+    };
+    for (int i = 0; i < n; ++i) {
+      if (rng) {
+        out.push_back(at(i, unit(*rng), unit(*rng)));
+      } else {
+        // A 10 cm grid on each surface.
+        for (double u = 0.0; u <= 1.0; u += 0.0125) {
+          for (double v = 0.0; v <= 1.0; v += 0.02) out.push_back(at(i, u, v));
+        }
+      }
+    }
+    return out;
+  };
+  ProjectedSweep map;
+  map.planes = surfaces(nullptr, 6);
+  mapping.Insert(map, Pose3::Identity());
+  Vector6d truth;
+  truth << 0.0, 0.0, turn_rad, 0.0, 0.0, 0.0;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> when(0.0, 1.0);
+  SweepFeatures sweep;
+  for (const Vector3d& p : surfaces(&rng, 800)) {
+    const double s = when(rng);
+    sweep.less_flat.push_back({MotionToPose(truth, s).inverse() * p, s, 0});
+  }
+  MotionPrior prior;
+  prior.mean = truth;
+  prior.sigma << 0.01, 0.01, 0.01, 0.15, 0.15, 0.15;
+  prior.heading_sigma_rad = 0.0015 + 0.01 * turn_rad;
+  MappingReport report;
+  mapping.Register(sweep, 0.0, 1.0, Pose3::Identity(), truth, prior, &report);
+  REQUIRE(report.registered);
+  return report;
+}
+
 }  // namespace
+
+TEST_CASE("the map's own turn is sure in a box room and unsure in a round gallery", "[slam]") {
+  // What the heading scale learns from (HeadingScaleEstimator): the close matches' sigma on the
+  // turn with every prior but the autopilot's heading. A room's walls fix a turn in place; a
+  // gallery's fit a turn about its centre, which the translation's 0.15 m prior alone bounds
+  // (0.15 m at 9.75 m: 0.015 rad).
+  const MappingReport room = RoomTurnReport(0.5);
+  MappingReport gallery;
+  GalleryEndHeading(1.0 / kGalleryRadius, 0.0015, MappingConfig().start_heading_sigma_rad,
+                    &gallery);
+  INFO("room " << room.turn_sigma_rad << " rad, gallery " << gallery.turn_sigma_rad << " rad");
+  // Measured: room 0.0035 rad, gallery 0.0155 rad.
+  CHECK(room.turn_sigma_rad > 0.0);
+  CHECK(room.turn_sigma_rad < 0.005);
+  CHECK(gallery.turn_sigma_rad > 0.01);
+  CHECK(gallery.turn_sigma_rad > 3.0 * room.turn_sigma_rad);
+}
 
 TEST_CASE("in a round gallery the sweep turns as far as the autopilot's heading says", "[slam]") {
   // 1 m along a 9.75 m radius: 0.103 rad, of which the guess misses 0.031.
