@@ -22,5 +22,5 @@ mission:
     - [-10.0, -5.0, 1.5]   # back west along corridor_south, then north to the take-off point
 gate:
   max_drift_pct: 0.5         # seeds 1-8 with the scale learnt: 0.01-0.04 %; seed 4 unlearnt 5.3 %
-  max_ate_m: 0.12            # seeds 1-8: 0.046-0.091 m (seed 4: 0.091)
-  max_map_error_p95_m: 0.2   # seeds 1-8: 0.04-0.10 m
+  max_ate_m: 0.12            # seeds 1-8: 0.046-0.097 m (seed 4: 0.097)
+  max_map_error_p95_m: 0.2   # seeds 1-8: 0.05-0.11 m
