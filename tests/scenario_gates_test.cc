@@ -36,6 +36,19 @@ void CheckGate(const std::string& relative) {
   CHECK(run.out.find("gate: PASS") != std::string::npos);
 }
 
+// A gate flown with the SLAM regressed by `set`: it must fail its gate (exit code 4) by more
+// than the paper's 1 %, with metrics.json written.
+test::CliResult FlyRegressed(const std::string& relative, const std::string& set,
+                             const test::TempDir& dir) {
+  const test::CliResult run =
+      test::RunNodlab({"run", test::SourcePath(relative), "--out", dir.path(), "--set", set});
+  INFO(run.out << run.err);
+  CHECK(run.exit_code == 4);
+  const nlohmann::json m = nlohmann::json::parse(test::ReadFile(dir.File("metrics.json")));
+  CHECK(m["loop_closure_drift_pct"].get<double>() > 1.0);
+  return run;
+}
+
 }  // namespace
 
 TEST_CASE("gate: a shortened indoor loop at 2 m/s and 1 rad/s meets its budgets", "[gate]") {
@@ -76,27 +89,15 @@ TEST_CASE("gate: the shortened indoor loop with a gyro 5 % off in scale meets it
 
 TEST_CASE("the gyro-scale gate fails when the scale is not learnt", "[gate]") {
   test::TempDir dir;
-  const test::CliResult run =
-      test::RunNodlab({"run", test::SourcePath("scenarios/gates/gyro_scale.yaml"), "--out",
-                       dir.path(), "--set", "slam.heading_scale=false"});
-  INFO(run.out << run.err);
-  CHECK(run.exit_code == 4);
-  const nlohmann::json m = nlohmann::json::parse(test::ReadFile(dir.File("metrics.json")));
-  CHECK(m["loop_closure_drift_pct"].get<double>() > 1.0);
+  FlyRegressed("scenarios/gates/gyro_scale.yaml", "slam.heading_scale=false", dir);
   const nlohmann::json slam = nlohmann::json::parse(test::ReadFile(dir.File("slam.json")));
   CHECK(slam["heading_scale_error"].get<double>() == 0.0);
 }
 
 TEST_CASE("gate: a regressed SLAM fails the room-turn gate with exit code 4", "[gate]") {
   test::TempDir dir;
-  const test::CliResult run =
-      test::RunNodlab({"run", test::SourcePath("scenarios/gates/room_turn.yaml"), "--out",
-                       dir.path(), "--set", "slam.imu=false"});
-  INFO(run.out << run.err);
-  CHECK(run.exit_code == 4);
+  const test::CliResult run = FlyRegressed("scenarios/gates/room_turn.yaml", "slam.imu=false", dir);
   CHECK(run.err.find("nodlab run: gate: loop-closure drift") != std::string::npos);
   // Everything was still written: the failure is in the scores, not the run.
-  const nlohmann::json m = nlohmann::json::parse(test::ReadFile(dir.File("metrics.json")));
-  CHECK(m["loop_closure_drift_pct"].get<double>() > 1.0);
   CHECK(!test::ReadFile(dir.File("report.html")).empty());
 }
