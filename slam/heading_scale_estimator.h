@@ -9,7 +9,7 @@
 // sweep gives an innovation y = the corrected IMU turn minus the map's own turn (both about world
 // z), which is (k - k^) times the turn to first order. The map's own: the mapped turn is held to
 // the IMU's by the prior, so it is taken back out, by the two sigmas (MappingReport::
-// turn_sigma_rad); a filter fed the mapped turn itself learnt 40-50 % of the scale on the
+// turn_sigma_rad); a filter fed the mapped turn itself learnt 30-55 % of the scale on the
 // held-out museum, whose curved walls fix the heading poorly, and was sure of it.
 #pragma once
 

@@ -213,8 +213,8 @@ double LidarMapping::PriorScale(size_t correspondences) const {
 // The sigma of the motion's turn about the world's up that the close matches give, with every
 // prior but the autopilot's heading: the marginal, as a round gallery's walls fix a turn about
 // the vehicle well only if its translation is held, and they hold a turn about the gallery's
-// centre not at all (with the turn's own information alone, the learnt scale fell 40 % short
-// there and was sure of it).
+// centre not at all (with the turn's own information alone, the scale learnt there was 40-70 %
+// of the truth, and sure of it).
 double LidarMapping::MapTurnSigma(const Matrix12d& close_information, size_t correspondences,
                                   const Pose3& T_world_start, const MotionPrior& prior) const {
   if (!(prior.heading_sigma_rad > 0.0)) return 0.0;
@@ -346,18 +346,19 @@ Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, double t0_s, do
   if (!r.registered) ex = guess;
   // The last round's matches at the solution: cheaper than matching again, and as comparable
   // between starts.
+  const bool turn_sigma = config_.report_turn_sigma;
   Matrix12d close_information = Matrix12d::Zero();
   for (const Correspondence& c : last) {
     Eigen::Matrix<double, 1, 12> J;
-    if (std::abs(SweepResidual(c, ex, &J)) >= 0.05) continue;
-    close_information += J.transpose() * J;
+    if (std::abs(SweepResidual(c, ex, turn_sigma ? &J : nullptr)) >= 0.05) continue;
+    if (turn_sigma) close_information += J.transpose() * J;
     ++r.close_matches;
     const Eigen::Matrix3d along = c.axis * c.axis.transpose();
     r.translation_information += c.kind == Correspondence::Kind::kPlane
                                      ? along
                                      : Eigen::Matrix3d(Eigen::Matrix3d::Identity() - along);
   }
-  if (r.close_matches > 0) {
+  if (turn_sigma && r.close_matches > 0) {
     r.turn_sigma_rad = MapTurnSigma(close_information, last.size(), T_world_start, prior);
   }
   if (report) *report = r;

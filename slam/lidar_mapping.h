@@ -69,6 +69,10 @@ struct MappingConfig {
   double rematch_distance_m = 0.02;
   // Fewer correspondences than this and the sweep is degenerate: the prior is kept.
   int min_correspondences = 50;
+  // Whether a registration reports the turn its close matches alone fix
+  // (MappingReport::turn_sigma_rad): a 12 x 12 information and a solve a sweep, made only where
+  // the gyro's scale is learnt from it (the pipeline sets it from SlamConfig::heading_scale).
+  bool report_turn_sigma = false;
   // Priors, weighed against the correspondences: those are not independent (one de-skew, one
   // map), so they count as this many independent ones, each with this scatter [m].
   double effective_correspondences = 100.0;
@@ -143,8 +147,8 @@ struct MappingReport {
   // direction d). An eigenvalue is how many matches' worth constrain its direction.
   Eigen::Matrix3d translation_information = Eigen::Matrix3d::Zero();
   // The sigma of the motion's turn about the world's up as those close matches alone fix it,
-  // weighed as the priors weigh them (0: they do not) [rad]: what the map says of the heading
-  // apart from the autopilot's.
+  // weighed as the priors weigh them (0: they do not, or MappingConfig::report_turn_sigma is
+  // off) [rad]: what the map says of the heading apart from the autopilot's.
   double turn_sigma_rad = 0.0;
   LmReport lm;
 };

@@ -12,6 +12,11 @@ std::string Format(const char* fmt, double a, double b = 0.0) {
   return text;
 }
 
+MappingConfig WithTurnSigma(MappingConfig mapping, bool learn_heading_scale) {
+  mapping.report_turn_sigma = mapping.report_turn_sigma || learn_heading_scale;
+  return mapping;
+}
+
 }  // namespace
 
 Loam::Loam(const SlamConfig& config, const sensors::LidarMount& mount,
@@ -21,7 +26,7 @@ Loam::Loam(const SlamConfig& config, const sensors::LidarMount& mount,
       assembler_(config.sweeps, mount),
       imu_(config.imu),
       odometry_(config.odometry),
-      mapping_(config.mapping),
+      mapping_(WithTurnSigma(config.mapping, config.heading_scale.enabled)),
       bias_(config.accel_bias),
       heading_scale_(config.heading_scale),
       T_world_sweep_start_(T_world_body_start),

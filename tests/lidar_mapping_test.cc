@@ -307,6 +307,7 @@ double GalleryEndHeading(double turn_rad, double prior_heading_sigma_rad,
                          double start_heading_sigma_rad, MappingReport* report_out = nullptr) {
   MappingConfig config;
   config.start_heading_sigma_rad = start_heading_sigma_rad;
+  config.report_turn_sigma = report_out != nullptr;
   LidarMapping mapping(config);
   const double az = -M_PI / 2.0;  // the body, seen from the centre
   ProjectedSweep map;
@@ -337,7 +338,9 @@ double GalleryEndHeading(double turn_rad, double prior_heading_sigma_rad,
 // A box room 8 m x 6 m x 2.6 m about the body, which turns in place by turn_rad over the sweep:
 // the report of its registration from the truth, the heading held by the autopilot's.
 MappingReport RoomTurnReport(double turn_rad) {
-  LidarMapping mapping{MappingConfig{}};
+  MappingConfig config;
+  config.report_turn_sigma = true;
+  LidarMapping mapping(config);
   const auto surfaces = [](std::mt19937_64* rng, int n) {
     std::vector<Vector3d> out;
     std::uniform_real_distribution<double> unit(0.0, 1.0);
