@@ -29,15 +29,21 @@ void Validate(const ImuConfig& c) {
           ">= 0 and < 1");
 }
 
+Eigen::Vector3d Gaussian3(std::mt19937_64& rng, std::normal_distribution<double>& normal,
+                          double sigma) {
+  // Separate statements: the order of evaluation inside one expression is unspecified.
+  const double x = normal(rng);
+  const double y = normal(rng);
+  const double z = normal(rng);
+  return sigma * Eigen::Vector3d(x, y, z);
+}
+
 // The scale factors' own stream: drawing them from the main one would shift every later draw,
 // so that a seed's noise, bias and attitude-error paths would change with the scale's sigma.
 Eigen::Vector3d DrawScaleError(double sigma, uint64_t seed) {
   std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
   std::normal_distribution<double> normal(0.0, 1.0);
-  const double x = normal(rng);
-  const double y = normal(rng);
-  const double z = normal(rng);
-  return sigma * Eigen::Vector3d(x, y, z);
+  return Gaussian3(rng, normal, sigma);
 }
 
 }  // namespace
@@ -150,11 +156,7 @@ void ImuModel::AdvanceErrors() {
 }
 
 Eigen::Vector3d ImuModel::Gaussian3(double sigma) {
-  // Separate statements: the order of evaluation inside one expression is unspecified.
-  const double x = normal_(rng_);
-  const double y = normal_(rng_);
-  const double z = normal_(rng_);
-  return sigma * Eigen::Vector3d(x, y, z);
+  return nodlab::sensors::Gaussian3(rng_, normal_, sigma);
 }
 
 }  // namespace nodlab::sensors

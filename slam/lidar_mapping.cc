@@ -215,12 +215,10 @@ double LidarMapping::PriorScale(size_t correspondences) const {
 // the vehicle well only if its translation is held, and they hold a turn about the gallery's
 // centre not at all (with the turn's own information alone, the scale learnt there was 40-70 %
 // of the truth, and sure of it).
-double LidarMapping::MapTurnSigma(const Matrix12d& close_information, size_t correspondences,
+double LidarMapping::MapTurnSigma(Matrix12d information, size_t correspondences,
                                   const Pose3& T_world_start, const MotionPrior& prior) const {
   if (!(prior.heading_sigma_rad > 0.0)) return 0.0;
-  const Prior p = PriorFor(correspondences, T_world_start, prior);
   const Eigen::Vector3d up = T_world_start.linear().transpose() * Eigen::Vector3d::UnitZ();
-  Matrix12d information = close_information + p.information;
   // The motion's turn about up as the priors hold it apart from the tilt: taken out, so that the
   // turn is the map's (the start's stays held, as in the solve).
   const double scale = PriorScale(correspondences);
@@ -326,6 +324,7 @@ Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, double t0_s, do
   if (start) ex = *start;
   const Vector12d guess = ex;
   std::vector<Correspondence> last;
+  Matrix12d last_prior_information = Matrix12d::Zero();
   for (int round = 0; round < rounds && map.edges.size() + map.planes.size() > 0; ++round) {
     MappingReport m;
     kept->StartMatching();
@@ -342,6 +341,7 @@ Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, double t0_s, do
     m.registered = true;
     r = m;
     last = std::move(cs);
+    last_prior_information = p.information;
   }
   if (!r.registered) ex = guess;
   // The last round's matches at the solution: cheaper than matching again, and as comparable
@@ -359,7 +359,8 @@ Vector12d LidarMapping::RegisterFrom(const SweepFeatures& sweep, double t0_s, do
                                      : Eigen::Matrix3d(Eigen::Matrix3d::Identity() - along);
   }
   if (turn_sigma && r.close_matches > 0) {
-    r.turn_sigma_rad = MapTurnSigma(close_information, last.size(), T_world_start, prior);
+    r.turn_sigma_rad =
+        MapTurnSigma(close_information + last_prior_information, last.size(), T_world_start, prior);
   }
   if (report) *report = r;
   return ex;

@@ -197,8 +197,9 @@ class LidarMapping {
     Vector12d mean;
   };
   double PriorScale(size_t correspondences) const;
-  double MapTurnSigma(const Matrix12d& close_information, size_t correspondences,
-                      const Pose3& T_world_start, const MotionPrior& prior) const;
+  // information: the close matches' and the solve's priors' together.
+  double MapTurnSigma(Matrix12d information, size_t correspondences, const Pose3& T_world_start,
+                      const MotionPrior& prior) const;
   Prior PriorFor(size_t correspondences, const Pose3& T_world_start,
                  const MotionPrior& prior) const;
   struct Nearby {

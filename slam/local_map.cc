@@ -17,13 +17,9 @@ Eigen::Vector3d ViewOf(const std::vector<Eigen::Vector3f>& views, int index) {
 void LocalMap::Update(const VoxelMap& map, const SeenPoints& added,
                       const Eigen::Vector3d& centre_world) {
   std::vector<Eigen::Vector3d>& recent_points = recent_seen_.points;
-  std::vector<Eigen::Vector3f>& recent_views = recent_seen_.views;
-  if (!added.views.empty()) {
-    recent_views.resize(recent_points.size(), Eigen::Vector3f::Zero());
-    recent_views.insert(recent_views.end(), added.views.begin(), added.views.end());
-  }
+  const size_t before = recent_points.size();
   recent_points.insert(recent_points.end(), added.points.begin(), added.points.end());
-  if (!recent_views.empty()) recent_views.resize(recent_points.size(), Eigen::Vector3f::Zero());
+  AppendViews(&recent_seen_.views, before, added.views, recent_points.size());
   const bool moved = (centre_world - base_centre_world_).norm() > config_.margin_m;
   const bool grown =
       static_cast<double>(recent_points.size()) > config_.regrow_fraction * base_.size() ||

@@ -58,6 +58,14 @@ bool CentreWithin(const Cell& cube, double cube_m, const Eigen::Vector3d& centre
 
 }  // namespace
 
+void AppendViews(std::vector<Eigen::Vector3f>* views, size_t points_before,
+                 const std::vector<Eigen::Vector3f>& added_views, size_t points_after) {
+  if (added_views.empty() && views->empty()) return;
+  views->resize(points_before, Eigen::Vector3f::Zero());
+  views->insert(views->end(), added_views.begin(), added_views.end());
+  views->resize(points_after, Eigen::Vector3f::Zero());
+}
+
 // Floor, not truncation: -0.05 belongs to cell -1, not cell 0.
 uint64_t VoxelKey(const Eigen::Vector3d& p, double cell_m) {
   return Pack({static_cast<int64_t>(std::floor(p.x() / cell_m)),
@@ -88,12 +96,11 @@ int VoxelMap::Add(const SeenPoints& seen_world, SeenPoints* kept) {
     if (!voxels_.insert(VoxelKey(p, config_.voxel_m)).second) continue;
     Cube& cube = cubes_[VoxelKey(p, config_.cube_m)];
     // A cube holds views only once one of its points has one: the edge map's have none.
-    if (viewed) {
-      cube.views.resize(cube.points.size(), Eigen::Vector3f::Zero());
-      cube.views.push_back(seen_world.views[i]);
-    } else if (!cube.views.empty()) {
-      cube.views.push_back(Eigen::Vector3f::Zero());
-    }
+    const size_t before = cube.points.size();
+    AppendViews(
+        &cube.views, before,
+        viewed ? std::vector<Eigen::Vector3f>{seen_world.views[i]} : std::vector<Eigen::Vector3f>{},
+        before + 1);
     cube.points.push_back(p.cast<float>());
     // Read back from the map itself: with a local `Vector3f stored = p.cast<float>()`, GCC 12.2
     // at -O2 handed back p unrounded from `stored.cast<double>()` (local map test, brute force).
@@ -156,21 +163,14 @@ std::vector<VoxelMap::Key> VoxelMap::CubesNear(const Eigen::Vector3d& centre_wor
 
 SeenPoints VoxelMap::Gather(const std::vector<Key>& sorted_cubes) const {
   size_t count = 0;
-  bool viewed = false;
-  for (Key key : sorted_cubes) {
-    const Cube& cube = cubes_.at(key);
-    count += cube.points.size();
-    viewed = viewed || !cube.views.empty();
-  }
+  for (Key key : sorted_cubes) count += cubes_.at(key).points.size();
   SeenPoints seen;
   seen.points.reserve(count);
-  if (viewed) seen.views.reserve(count);
   for (Key key : sorted_cubes) {
     const Cube& cube = cubes_.at(key);
+    const size_t before = seen.points.size();
     for (const Eigen::Vector3f& p : cube.points) seen.points.push_back(p.cast<double>());
-    if (!viewed) continue;
-    seen.views.insert(seen.views.end(), cube.views.begin(), cube.views.end());
-    seen.views.resize(seen.points.size(), Eigen::Vector3f::Zero());
+    AppendViews(&seen.views, before, cube.views, seen.points.size());
   }
   return seen;
 }

@@ -31,6 +31,12 @@ struct SeenPoints {
   std::vector<Eigen::Vector3f> views;  // one per point, or empty for all unknown
 };
 
+// After points_before points were followed by others up to points_after, with added_views for the
+// first of those (empty: unknown): views again one per point, unknown ones zero, or still empty
+// while no point has a view.
+void AppendViews(std::vector<Eigen::Vector3f>* views, size_t points_before,
+                 const std::vector<Eigen::Vector3f>& added_views, size_t points_after);
+
 // The key of the cell of edge cell_m holding p: equal keys, same cell, for cells within 2^20 of
 // the origin on each axis (in-bound points of a valid VoxelMapConfig, or a sweep's own points).
 uint64_t VoxelKey(const Eigen::Vector3d& p, double cell_m);

@@ -125,7 +125,7 @@ TEST_CASE("the local map answers as brute force over the map, sweep after sweep"
   }
   // Moved 24 m with a 4 m margin: rebuilt every fifth sweep at least, and, when grown, far from
   // every sweep.
-  CHECK(local.base_builds() >= 5);
+  CHECK(local.base_builds() >= (config.regrow_fraction < 1.0 ? 6 : 5));
   CHECK(local.base_builds() < (config.regrow_fraction < 1.0 ? 20 : 6));
 }
 
