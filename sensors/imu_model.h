@@ -68,10 +68,10 @@ struct ImuConfig {
   // MPU-6000 datasheet gives a sensitivity tolerance of +-3 % at 25 C and +-2 % over temperature,
   // and PX4 and ArduPilot calibrate only the gyro's offsets, so a real unit's rates are off by up
   // to a few percent. The attitude estimate integrates them: gravity corrects the tilt, but
-  // without a magnetometer fix the heading keeps the scale error of every turn. 0 by default, so
-  // that figures stay comparable with runs before it was modelled; 0.01 is a unit within its
-  // tolerance at 3 sigma. Drawn from a stream of its own, so it moves no other error's path.
-  double gyro_scale_error = 0.0;
+  // without a magnetometer fix the heading keeps the scale error of every turn. 0.01: a unit
+  // within its tolerance at 3 sigma. Drawn from a stream of its own, so it moves no other error's
+  // path, and 0 gives the ideal gyro.
+  double gyro_scale_error = 0.01;
   // Switches, so each effect can be turned off for tests and ablations.
   bool white_noise = true;
   bool bias = true;  // turn-on bias and its random walk

@@ -19,10 +19,10 @@
 namespace nodlab::slam {
 
 struct HeadingScaleConfig {
-  // Off by default: the simulated gyro has no scale error unless asked (imu.gyro_scale_error),
-  // and every figure in the READMEs was measured without the estimate; on real hardware, or
-  // with a simulated scale error, turn it on (slam/README.md, "The gyro's scale").
-  bool enabled = false;
+  // On by default: a real gyro's scale is off by up to a few percent, as is the simulated one's
+  // (imu.gyro_scale_error); on an ideal gyro learning costs the default mission 0.007 m
+  // (slam/README.md, "The gyro's scale").
+  bool enabled = true;
   // Sigma of k before any turn: the MPU-6000's +-3 % tolerance as two sigmas.
   double initial_sigma = 0.015;
   // How fast k may wander [1/sqrt(s)]: room for the datasheet's +-2 % over temperature.

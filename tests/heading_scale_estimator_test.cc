@@ -89,7 +89,9 @@ TEST_CASE("the heading scale is learnt from mapped turns and taken out of the at
     CHECK(f.worst_late_error_rad < 0.004);
   }
   // Disabled, it passes the attitude through and learns nothing.
-  HeadingScaleEstimator disabled(HeadingScaleConfig{});  // off by default
+  HeadingScaleConfig off;
+  off.enabled = false;
+  HeadingScaleEstimator disabled(off);
   const Eigen::Quaterniond q = Attitude(1.03 * 0.8);
   CHECK(disabled.Correct(q).coeffs() == q.coeffs());
   CHECK_FALSE(disabled.Update(1.0, 0.824, 0.8, 0.0));

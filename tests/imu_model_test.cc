@@ -28,6 +28,7 @@ ImuConfig Quiet() {
   config.white_noise = false;
   config.bias = false;
   config.attitude_error = false;
+  config.gyro_scale_error = 0.0;
   return config;
 }
 
@@ -347,7 +348,9 @@ TEST_CASE("the scale factors have the configured sigma and move no other error's
     truth.angular_velocity_body_radps = Eigen::Vector3d(0.2, 0.1, -0.4);
     return truth;
   };
-  ImuModel plain(ImuConfig{}, 9), scaled(config, 9);
+  ImuConfig unscaled;
+  unscaled.gyro_scale_error = 0.0;
+  ImuModel plain(unscaled, 9), scaled(config, 9);
   const auto a = Run(plain, 10'000, kDt_s, spin), b = Run(scaled, 10'000, kDt_s, spin);
   REQUIRE(a.size() == b.size());
   const Eigen::Vector3d s = scaled.gyro_scale_error();

@@ -97,8 +97,9 @@ TEST_CASE("the encoder reports the servo's true angle at the latch, quantised to
 TEST_CASE("the IMU's specific force and rate match MuJoCo's own acceleration of the airframe",
           "[sensors]") {
   // 200 Hz: five physics steps per sample, so each sample's truth is a plain mean.
-  cli::PreparedRun run = RoomTurn({"imu.rate_hz=200", "imu.white_noise=false", "imu.bias=false",
-                                   "imu.attitude_error=false", "imu.vibration=false"});
+  cli::PreparedRun run =
+      RoomTurn({"imu.rate_hz=200", "imu.white_noise=false", "imu.bias=false",
+                "imu.attitude_error=false", "imu.gyro_scale_error=0", "imu.vibration=false"});
   const mjModel* m = run.simulation->model();
   const int imu_site = run.simulation->vehicle().imu_site_id;
   sensors::SensorRig rig(*run.simulation, run.scenario.sensors, 1);
@@ -141,7 +142,8 @@ TEST_CASE("the IMU's specific force and rate match MuJoCo's own acceleration of 
 TEST_CASE("each nod reversal adds a burst of the configured size to the accelerometer",
           "[sensors]") {
   const std::vector<std::string> quiet = {"imu.rate_hz=200", "imu.white_noise=false",
-                                          "imu.bias=false", "imu.attitude_error=false"};
+                                          "imu.bias=false", "imu.attitude_error=false",
+                                          "imu.gyro_scale_error=0"};
   std::vector<std::string> shaken = quiet;
   shaken.push_back("imu.vibration=true");
   std::vector<std::string> still = quiet;
