@@ -68,8 +68,8 @@ struct SlamConfig {
   // tilt [rad]: the autopilot's heading walks by about 1e-3 rad a second (sensors/imu_model.h)
   // where its tilt error changes by 0.002, and the map corrects the tilt through gravity anyway.
   // Plus this share of the sweep's turn, for a gyro's scale-factor error (the MPU-6000's is up
-  // to 3 % and autopilots calibrate only its offsets; the simulated gyro has none unless asked),
-  // unless the scale is learnt (heading_scale), whose sigma then takes its place.
+  // to 3 % and autopilots calibrate only its offsets; the simulated one's sigma is 1 %), when
+  // the scale is not learnt (heading_scale, on by default), whose sigma otherwise takes its place.
   double motion_sigma_imu_heading_rad = 0.0015;
   double motion_sigma_imu_heading_per_turn = 0.01;
   double motion_sigma_m = 0.5;
