@@ -20,6 +20,6 @@ mission:
     - [-1.0, -5.85, 1.5]   # out through door_lintel_office_s1_west
     - [11.0, -5.85, 1.5]   # back east along the gallery, then north to the take-off point
 gate:
-  max_drift_pct: 0.5         # half the paper's target; seeds 1-4 gave 0.01-0.04%
-  max_ate_m: 0.12            # seeds 1-4: 0.053-0.065 m
-  max_map_error_p95_m: 0.15  # seeds 1-4: 0.04-0.05 m
+  max_drift_pct: 0.5         # half the paper's target; seeds 1-4 gave 0.02-0.03%
+  max_ate_m: 0.12            # seeds 1-4: 0.041-0.050 m (gyro scale drawn and learnt, the defaults)
+  max_map_error_p95_m: 0.15  # seeds 1-4: 0.02-0.05 m
