@@ -48,7 +48,7 @@ struct SlamConfig {
   // The accelerometer's bias, learnt where the map sees the motion and removed from the prior.
   AccelBiasConfig accel_bias;
   // The gyro's scale-factor error in the autopilot's heading, learnt where the map sees the turn
-  // and taken out of the attitude (with the IMU's orientation only; off by default).
+  // and taken out of the attitude (with the IMU's orientation only; on by default).
   HeadingScaleConfig heading_scale;
   // Use the IMU compensator at all; false is LOAM alone (constant-velocity de-skew).
   bool use_imu = true;
