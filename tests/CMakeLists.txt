@@ -44,6 +44,7 @@ add_executable(nodlab_tests
   scratch_dir_test.cc
   sensor_export_test.cc
   sensor_rig_test.cc
+  servo_encoder_test.cc
   servo_motor_test.cc
   slam_frontend_test.cc
   surface_distance_test.cc
