@@ -132,7 +132,9 @@ void WriteFixtureRun(const test::TempDir& dir, bool with_slam) {
   dir.Write("estimate.tum", f.estimate);
   io::WritePcd(dir.File("map.pcd"), RoomMap());
   dir.Write("slam.json",
-            "{\"sweeps\": 47, \"odometry_degenerate\": 1, \"mapping_degenerate\": 0}\n");
+            "{\"sweeps\": 47, \"odometry_degenerate\": 1, \"mapping_degenerate\": 0, "
+            "\"heading_scale_error\": -0.01184, \"heading_scale_sigma\": 0.00171, "
+            "\"accel_bias_mps2\": [0.0461, -0.0544, 0.0012]}\n");
   dir.Write("metrics.json", FixtureMetrics(f).dump(2));
 }
 
@@ -209,6 +211,9 @@ TEST_CASE("nodlab report writes a self-contained page that Chromium renders with
   CHECK_THAT(html, Contains("<td class=\"value\">0.62 %</td>"));
   CHECK_THAT(html, Contains("<td class=\"value\">0.930</td>"));             // OctoMap precision
   CHECK_THAT(html, Contains("<td class=\"value na\">not available</td>"));  // aligned ATE: null
+  // What the SLAM learnt of its IMU, from slam.json.
+  CHECK_THAT(html, Contains("<td class=\"value\">-1.18 ± 0.17 %</td>"));
+  CHECK_THAT(html, Contains("<td class=\"value\">0.046, -0.054, 0.001 m/s²</td>"));
   for (const char* label :
        {"x [m]", "y [m]", "z [m]", "distance travelled [m]", "position error [m]",
         "segment length [m]", "translational error [%]", "rotational error [deg/m]"}) {

@@ -23,6 +23,18 @@ std::optional<double> NumberAt(const json& object, const std::string& key) {
   return it->get<double>();
 }
 
+// Three numbers in an array, or nothing.
+std::optional<Eigen::Vector3d> Vector3At(const json& object, const std::string& key) {
+  const auto it = object.find(key);
+  if (it == object.end() || !it->is_array() || it->size() != 3) return std::nullopt;
+  Eigen::Vector3d v;
+  for (int i = 0; i < 3; ++i) {
+    if (!(*it)[i].is_number()) return std::nullopt;
+    v[i] = (*it)[i].get<double>();
+  }
+  return v;
+}
+
 std::optional<json> ReadJson(const fs::path& path) {
   if (!fs::exists(path)) return std::nullopt;
   std::ifstream in(path);
@@ -120,6 +132,9 @@ RunFolder LoadRunFolder(const std::string& dir) {
       }
     }
     if (any) run.slam_degenerate = degenerate;
+    run.heading_scale_error = NumberAt(*s, "heading_scale_error");
+    run.heading_scale_sigma = NumberAt(*s, "heading_scale_sigma");
+    run.accel_bias_mps2 = Vector3At(*s, "accel_bias_mps2");
   }
   return run;
 }

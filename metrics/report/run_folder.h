@@ -32,6 +32,10 @@ struct RunFolder {
   std::optional<RunMetrics> metrics;  // metrics.json (RunMetricsFromJson); nullopt without it
   std::optional<std::string> flight_status;            // flight.json "status"
   std::optional<double> slam_sweeps, slam_degenerate;  // slam.json counts
+  // What the SLAM learnt of its IMU (slam.json): the gyro's heading scale error and its sigma
+  // [fraction], the sigma 0 when not learnt; the accelerometer's bias [m/s^2], body frame.
+  std::optional<double> heading_scale_error, heading_scale_sigma;
+  std::optional<Eigen::Vector3d> accel_bias_mps2;
 };
 
 // metrics.json's trajectory part: null without the file or without a trajectory (SLAM off, the

@@ -102,6 +102,21 @@ void AddRows(const std::optional<RunMetrics>& m, const MetricRow (&rows)[N],
   }
 }
 
+// "+1.18 ± 0.17 %"; "not learnt" where the SLAM kept no estimate (its sigma 0).
+std::string HeadingScaleText(const RunFolder& run) {
+  if (!run.heading_scale_error || !run.heading_scale_sigma) return kNotAvailable;
+  if (*run.heading_scale_sigma <= 0.0) return "not learnt";
+  const std::string sign = *run.heading_scale_error >= 0.0 ? "+" : "";
+  return sign + Number(100.0 * *run.heading_scale_error, 2) + " ± " +
+         Number(100.0 * *run.heading_scale_sigma, 2) + " %";
+}
+
+std::string AccelBiasText(const RunFolder& run) {
+  if (!run.accel_bias_mps2) return kNotAvailable;
+  const Eigen::Vector3d& b = *run.accel_bias_mps2;
+  return Number(b.x(), 3) + ", " + Number(b.y(), 3) + ", " + Number(b.z(), 3) + " m/s²";
+}
+
 }  // namespace
 
 std::string FormatValue(std::optional<double> value, int decimals, const std::string& unit) {
@@ -151,6 +166,9 @@ std::vector<TableRow> FlightAndCostRows(const std::optional<RunMetrics>& m, cons
   rows.push_back({"SLAM sweeps", FormatValue(run.slam_sweeps, 0, ""), "", std::nullopt});
   rows.push_back({"degenerate or unmatched registrations", FormatValue(run.slam_degenerate, 0, ""),
                   "", std::nullopt});
+  rows.push_back({"gyro heading scale error, learnt", HeadingScaleText(run), "", std::nullopt});
+  rows.push_back(
+      {"accelerometer bias, learnt (body x, y, z)", AccelBiasText(run), "", std::nullopt});
   return rows;
 }
 
