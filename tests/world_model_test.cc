@@ -59,7 +59,7 @@ TEST_CASE("every held-out validation world loads with the vehicle") {
     CHECK(w.model()->ngeom > 40);
     CHECK(mj_name2id(w.model(), mjOBJ_BODY, "uav") >= 0);
   }
-  CHECK(worlds >= 13);
+  CHECK(worlds >= 14);
 }
 
 TEST_CASE("meshes from binary STL and OBJ load, relative to the world file") {

@@ -1,0 +1,213 @@
+<mujoco model="hotel_corridor">
+  <!-- nodlab static world (held-out validation): a hotel floor's guest corridor, 32 m x 1.6 m under a 2.4 m ceiling, -->
+  <!-- from a lift lobby (6 m x 6 m under 2.7 m) to a dead end with a stair door. Guest room doors every 4 m on -->
+  <!-- both sides in 0.25 m alcoves with frames, a fire door header at x = 16 m with its leaves held open, -->
+  <!-- downlights every 2 m, a housekeeping cart. The structure repeats every 4 m along the axis. Static geometry only. -->
+  <compiler angle="radian"/>
+
+  <worldbody>
+    <light name="light_key" directional="true" castshadow="false" pos="0 0 20" dir="0.3 0.2 -1" diffuse="0.7 0.7 0.7" specular="0.1 0.1 0.1"/>
+    <light name="light_fill" directional="true" castshadow="false" pos="0 0 20" dir="-0.4 -0.3 -1" diffuse="0.3 0.3 0.3" specular="0.1 0.1 0.1"/>
+    <!-- floor (top face z = 0); the lift lobby x -6 .. 0, y -3 .. 3 under 2.7 m; the corridor x 0 .. 32, y -0.8 .. 0.8 under 2.4 m -->
+    <geom name="floor" type="plane" pos="13 0 0" size="21 6 0.1" rgba="0.40 0.22 0.20 1"/>
+    <geom name="ceiling_lobby" type="box" pos="-3.075 0 2.75" size="3.075 3.15 0.05" rgba="0.93 0.93 0.92 1"/>
+    <geom name="ceiling_corridor" type="box" pos="16.075 0 2.45" size="16.075 0.95 0.05" rgba="0.93 0.93 0.92 1"/>
+    <geom name="bulkhead_lobby_east" type="box" pos="-0.075 0 2.55" size="0.075 0.8 0.15" rgba="0.86 0.84 0.78 1"/>
+    <!-- lift lobby: two lifts with recessed doors on the west wall, a console table, two armchairs, a plant -->
+    <geom name="wall_lobby_west" type="box" pos="-6.075 0 1.35" size="0.075 3 1.35" rgba="0.86 0.84 0.78 1"/>
+    <geom name="wall_lobby_south" type="box" pos="-3 -3.075 1.35" size="3.15 0.075 1.35" rgba="0.86 0.84 0.78 1"/>
+    <geom name="wall_lobby_north" type="box" pos="-3 3.075 1.35" size="3.15 0.075 1.35" rgba="0.86 0.84 0.78 1"/>
+    <geom name="wall_lobby_east_s" type="box" pos="0.075 -1.9 1.35" size="0.075 1.1 1.35" rgba="0.86 0.84 0.78 1"/>
+    <geom name="wall_lobby_east_n" type="box" pos="0.075 1.9 1.35" size="0.075 1.1 1.35" rgba="0.86 0.84 0.78 1"/>
+    <geom name="lift_door_0" type="box" pos="-5.99 -1.2 1.05" size="0.01 0.55 1.05" rgba="0.6 0.6 0.62 1"/>
+    <geom name="lift_frame_0_s" type="box" pos="-5.94 -1.8 1.1" size="0.06 0.05 1.1" rgba="0.55 0.55 0.57 1"/>
+    <geom name="lift_frame_0_n" type="box" pos="-5.94 -0.6 1.1" size="0.06 0.05 1.1" rgba="0.55 0.55 0.57 1"/>
+    <geom name="lift_frame_0_top" type="box" pos="-5.94 -1.2 2.15" size="0.06 0.65 0.05" rgba="0.55 0.55 0.57 1"/>
+    <geom name="lift_door_1" type="box" pos="-5.99 1.2 1.05" size="0.01 0.55 1.05" rgba="0.6 0.6 0.62 1"/>
+    <geom name="lift_frame_1_s" type="box" pos="-5.94 0.6 1.1" size="0.06 0.05 1.1" rgba="0.55 0.55 0.57 1"/>
+    <geom name="lift_frame_1_n" type="box" pos="-5.94 1.8 1.1" size="0.06 0.05 1.1" rgba="0.55 0.55 0.57 1"/>
+    <geom name="lift_frame_1_top" type="box" pos="-5.94 1.2 2.15" size="0.06 0.65 0.05" rgba="0.55 0.55 0.57 1"/>
+    <geom name="console_table" type="box" pos="-3.4 2.775 0.4" size="0.6 0.225 0.4" rgba="0.35 0.25 0.18 1"/>
+    <geom name="armchair_0" type="box" pos="-4.2 -2.5 0.375" size="0.4 0.4 0.375" rgba="0.3 0.35 0.5 1"/>
+    <geom name="armchair_1" type="box" pos="-2.4 -2.5 0.375" size="0.4 0.4 0.375" rgba="0.3 0.35 0.5 1"/>
+    <geom name="plant_pot_lobby" type="cylinder" pos="-1 2.4 0.35" size="0.25 0.35" rgba="0.3 0.3 0.3 1"/>
+    <!-- corridor walls 0.15 m thick, inner faces y = -0.8 and 0.8; guest room doors every 4 m on both sides in -->
+    <!-- alcoves 1.1 m wide and 0.25 m deep (the leaf at the alcove's back), frames 0.05 m proud of the wall, a -->
+    <!-- skirting 0.1 m high; a downlight every 2 m; a fire door header across the corridor at x = 16 with its -->
+    <!-- two leaves held open flat against the walls; a closed stair door at the east end wall, a window above it -->
+    <geom name="wall_s_seg0" type="box" pos="0.8 -0.875 1.2" size="0.65 0.075 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="wall_s_seg1" type="box" pos="4 -0.875 1.2" size="1.45 0.075 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="wall_s_seg2" type="box" pos="8 -0.875 1.2" size="1.45 0.075 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="wall_s_seg3" type="box" pos="12 -0.875 1.2" size="1.45 0.075 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="wall_s_seg4" type="box" pos="16 -0.875 1.2" size="1.45 0.075 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="wall_s_seg5" type="box" pos="20 -0.875 1.2" size="1.45 0.075 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="wall_s_seg6" type="box" pos="24 -0.875 1.2" size="1.45 0.075 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="wall_s_seg7" type="box" pos="28 -0.875 1.2" size="1.45 0.075 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="wall_s_seg8" type="box" pos="31.275 -0.875 1.2" size="0.725 0.075 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="door_s_0" type="box" pos="2 -1.075 1.075" size="0.45 0.025 1.075" rgba="0.45 0.30 0.20 1"/>
+    <geom name="alcove_s_0_w" type="box" pos="1.5 -0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_s_0_e" type="box" pos="2.5 -0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_s_0_lintel" type="box" pos="2 -0.925 2.275" size="0.45 0.125 0.125" rgba="0.86 0.84 0.78 1"/>
+    <geom name="frame_s_0_w" type="box" pos="1.4 -0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_s_0_e" type="box" pos="2.6 -0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_s_0_top" type="box" pos="2 -0.775 2.2" size="0.65 0.025 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="door_s_1" type="box" pos="6 -1.075 1.075" size="0.45 0.025 1.075" rgba="0.45 0.30 0.20 1"/>
+    <geom name="alcove_s_1_w" type="box" pos="5.5 -0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_s_1_e" type="box" pos="6.5 -0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_s_1_lintel" type="box" pos="6 -0.925 2.275" size="0.45 0.125 0.125" rgba="0.86 0.84 0.78 1"/>
+    <geom name="frame_s_1_w" type="box" pos="5.4 -0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_s_1_e" type="box" pos="6.6 -0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_s_1_top" type="box" pos="6 -0.775 2.2" size="0.65 0.025 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="door_s_2" type="box" pos="10 -1.075 1.075" size="0.45 0.025 1.075" rgba="0.45 0.30 0.20 1"/>
+    <geom name="alcove_s_2_w" type="box" pos="9.5 -0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_s_2_e" type="box" pos="10.5 -0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_s_2_lintel" type="box" pos="10 -0.925 2.275" size="0.45 0.125 0.125" rgba="0.86 0.84 0.78 1"/>
+    <geom name="frame_s_2_w" type="box" pos="9.4 -0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_s_2_e" type="box" pos="10.6 -0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_s_2_top" type="box" pos="10 -0.775 2.2" size="0.65 0.025 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="door_s_3" type="box" pos="14 -1.075 1.075" size="0.45 0.025 1.075" rgba="0.45 0.30 0.20 1"/>
+    <geom name="alcove_s_3_w" type="box" pos="13.5 -0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_s_3_e" type="box" pos="14.5 -0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_s_3_lintel" type="box" pos="14 -0.925 2.275" size="0.45 0.125 0.125" rgba="0.86 0.84 0.78 1"/>
+    <geom name="frame_s_3_w" type="box" pos="13.4 -0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_s_3_e" type="box" pos="14.6 -0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_s_3_top" type="box" pos="14 -0.775 2.2" size="0.65 0.025 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="door_s_4" type="box" pos="18 -1.075 1.075" size="0.45 0.025 1.075" rgba="0.45 0.30 0.20 1"/>
+    <geom name="alcove_s_4_w" type="box" pos="17.5 -0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_s_4_e" type="box" pos="18.5 -0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_s_4_lintel" type="box" pos="18 -0.925 2.275" size="0.45 0.125 0.125" rgba="0.86 0.84 0.78 1"/>
+    <geom name="frame_s_4_w" type="box" pos="17.4 -0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_s_4_e" type="box" pos="18.6 -0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_s_4_top" type="box" pos="18 -0.775 2.2" size="0.65 0.025 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="door_s_5" type="box" pos="22 -1.075 1.075" size="0.45 0.025 1.075" rgba="0.45 0.30 0.20 1"/>
+    <geom name="alcove_s_5_w" type="box" pos="21.5 -0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_s_5_e" type="box" pos="22.5 -0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_s_5_lintel" type="box" pos="22 -0.925 2.275" size="0.45 0.125 0.125" rgba="0.86 0.84 0.78 1"/>
+    <geom name="frame_s_5_w" type="box" pos="21.4 -0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_s_5_e" type="box" pos="22.6 -0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_s_5_top" type="box" pos="22 -0.775 2.2" size="0.65 0.025 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="door_s_6" type="box" pos="26 -1.075 1.075" size="0.45 0.025 1.075" rgba="0.45 0.30 0.20 1"/>
+    <geom name="alcove_s_6_w" type="box" pos="25.5 -0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_s_6_e" type="box" pos="26.5 -0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_s_6_lintel" type="box" pos="26 -0.925 2.275" size="0.45 0.125 0.125" rgba="0.86 0.84 0.78 1"/>
+    <geom name="frame_s_6_w" type="box" pos="25.4 -0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_s_6_e" type="box" pos="26.6 -0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_s_6_top" type="box" pos="26 -0.775 2.2" size="0.65 0.025 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="door_s_7" type="box" pos="30 -1.075 1.075" size="0.45 0.025 1.075" rgba="0.45 0.30 0.20 1"/>
+    <geom name="alcove_s_7_w" type="box" pos="29.5 -0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_s_7_e" type="box" pos="30.5 -0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_s_7_lintel" type="box" pos="30 -0.925 2.275" size="0.45 0.125 0.125" rgba="0.86 0.84 0.78 1"/>
+    <geom name="frame_s_7_w" type="box" pos="29.4 -0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_s_7_e" type="box" pos="30.6 -0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_s_7_top" type="box" pos="30 -0.775 2.2" size="0.65 0.025 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="skirting_s_0" type="box" pos="0.75 -0.79 0.05" size="0.6 0.01 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="skirting_s_1" type="box" pos="4 -0.79 0.05" size="1.35 0.01 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="skirting_s_2" type="box" pos="8 -0.79 0.05" size="1.35 0.01 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="skirting_s_3" type="box" pos="12 -0.79 0.05" size="1.35 0.01 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="skirting_s_4" type="box" pos="16 -0.79 0.05" size="1.35 0.01 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="skirting_s_5" type="box" pos="20 -0.79 0.05" size="1.35 0.01 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="skirting_s_6" type="box" pos="24 -0.79 0.05" size="1.35 0.01 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="skirting_s_7" type="box" pos="28 -0.79 0.05" size="1.35 0.01 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="skirting_s_8" type="box" pos="31.325 -0.79 0.05" size="0.675 0.01 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="wall_n_seg0" type="box" pos="0.8 0.875 1.2" size="0.65 0.075 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="wall_n_seg1" type="box" pos="4 0.875 1.2" size="1.45 0.075 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="wall_n_seg2" type="box" pos="8 0.875 1.2" size="1.45 0.075 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="wall_n_seg3" type="box" pos="12 0.875 1.2" size="1.45 0.075 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="wall_n_seg4" type="box" pos="16 0.875 1.2" size="1.45 0.075 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="wall_n_seg5" type="box" pos="20 0.875 1.2" size="1.45 0.075 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="wall_n_seg6" type="box" pos="24 0.875 1.2" size="1.45 0.075 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="wall_n_seg7" type="box" pos="28 0.875 1.2" size="1.45 0.075 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="wall_n_seg8" type="box" pos="31.275 0.875 1.2" size="0.725 0.075 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="door_n_0" type="box" pos="2 1.075 1.075" size="0.45 0.025 1.075" rgba="0.45 0.30 0.20 1"/>
+    <geom name="alcove_n_0_w" type="box" pos="1.5 0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_n_0_e" type="box" pos="2.5 0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_n_0_lintel" type="box" pos="2 0.925 2.275" size="0.45 0.125 0.125" rgba="0.86 0.84 0.78 1"/>
+    <geom name="frame_n_0_w" type="box" pos="1.4 0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_n_0_e" type="box" pos="2.6 0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_n_0_top" type="box" pos="2 0.775 2.2" size="0.65 0.025 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="door_n_1" type="box" pos="6 1.075 1.075" size="0.45 0.025 1.075" rgba="0.45 0.30 0.20 1"/>
+    <geom name="alcove_n_1_w" type="box" pos="5.5 0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_n_1_e" type="box" pos="6.5 0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_n_1_lintel" type="box" pos="6 0.925 2.275" size="0.45 0.125 0.125" rgba="0.86 0.84 0.78 1"/>
+    <geom name="frame_n_1_w" type="box" pos="5.4 0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_n_1_e" type="box" pos="6.6 0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_n_1_top" type="box" pos="6 0.775 2.2" size="0.65 0.025 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="door_n_2" type="box" pos="10 1.075 1.075" size="0.45 0.025 1.075" rgba="0.45 0.30 0.20 1"/>
+    <geom name="alcove_n_2_w" type="box" pos="9.5 0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_n_2_e" type="box" pos="10.5 0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_n_2_lintel" type="box" pos="10 0.925 2.275" size="0.45 0.125 0.125" rgba="0.86 0.84 0.78 1"/>
+    <geom name="frame_n_2_w" type="box" pos="9.4 0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_n_2_e" type="box" pos="10.6 0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_n_2_top" type="box" pos="10 0.775 2.2" size="0.65 0.025 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="door_n_3" type="box" pos="14 1.075 1.075" size="0.45 0.025 1.075" rgba="0.45 0.30 0.20 1"/>
+    <geom name="alcove_n_3_w" type="box" pos="13.5 0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_n_3_e" type="box" pos="14.5 0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_n_3_lintel" type="box" pos="14 0.925 2.275" size="0.45 0.125 0.125" rgba="0.86 0.84 0.78 1"/>
+    <geom name="frame_n_3_w" type="box" pos="13.4 0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_n_3_e" type="box" pos="14.6 0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_n_3_top" type="box" pos="14 0.775 2.2" size="0.65 0.025 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="door_n_4" type="box" pos="18 1.075 1.075" size="0.45 0.025 1.075" rgba="0.45 0.30 0.20 1"/>
+    <geom name="alcove_n_4_w" type="box" pos="17.5 0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_n_4_e" type="box" pos="18.5 0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_n_4_lintel" type="box" pos="18 0.925 2.275" size="0.45 0.125 0.125" rgba="0.86 0.84 0.78 1"/>
+    <geom name="frame_n_4_w" type="box" pos="17.4 0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_n_4_e" type="box" pos="18.6 0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_n_4_top" type="box" pos="18 0.775 2.2" size="0.65 0.025 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="door_n_5" type="box" pos="22 1.075 1.075" size="0.45 0.025 1.075" rgba="0.45 0.30 0.20 1"/>
+    <geom name="alcove_n_5_w" type="box" pos="21.5 0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_n_5_e" type="box" pos="22.5 0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_n_5_lintel" type="box" pos="22 0.925 2.275" size="0.45 0.125 0.125" rgba="0.86 0.84 0.78 1"/>
+    <geom name="frame_n_5_w" type="box" pos="21.4 0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_n_5_e" type="box" pos="22.6 0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_n_5_top" type="box" pos="22 0.775 2.2" size="0.65 0.025 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="door_n_6" type="box" pos="26 1.075 1.075" size="0.45 0.025 1.075" rgba="0.45 0.30 0.20 1"/>
+    <geom name="alcove_n_6_w" type="box" pos="25.5 0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_n_6_e" type="box" pos="26.5 0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_n_6_lintel" type="box" pos="26 0.925 2.275" size="0.45 0.125 0.125" rgba="0.86 0.84 0.78 1"/>
+    <geom name="frame_n_6_w" type="box" pos="25.4 0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_n_6_e" type="box" pos="26.6 0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_n_6_top" type="box" pos="26 0.775 2.2" size="0.65 0.025 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="door_n_7" type="box" pos="30 1.075 1.075" size="0.45 0.025 1.075" rgba="0.45 0.30 0.20 1"/>
+    <geom name="alcove_n_7_w" type="box" pos="29.5 0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_n_7_e" type="box" pos="30.5 0.925 1.2" size="0.05 0.125 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="alcove_n_7_lintel" type="box" pos="30 0.925 2.275" size="0.45 0.125 0.125" rgba="0.86 0.84 0.78 1"/>
+    <geom name="frame_n_7_w" type="box" pos="29.4 0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_n_7_e" type="box" pos="30.6 0.775 1.125" size="0.05 0.025 1.125" rgba="0.95 0.95 0.93 1"/>
+    <geom name="frame_n_7_top" type="box" pos="30 0.775 2.2" size="0.65 0.025 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="skirting_n_0" type="box" pos="0.75 0.79 0.05" size="0.6 0.01 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="skirting_n_1" type="box" pos="4 0.79 0.05" size="1.35 0.01 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="skirting_n_2" type="box" pos="8 0.79 0.05" size="1.35 0.01 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="skirting_n_3" type="box" pos="12 0.79 0.05" size="1.35 0.01 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="skirting_n_4" type="box" pos="16 0.79 0.05" size="1.35 0.01 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="skirting_n_5" type="box" pos="20 0.79 0.05" size="1.35 0.01 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="skirting_n_6" type="box" pos="24 0.79 0.05" size="1.35 0.01 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="skirting_n_7" type="box" pos="28 0.79 0.05" size="1.35 0.01 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="skirting_n_8" type="box" pos="31.325 0.79 0.05" size="0.675 0.01 0.05" rgba="0.95 0.95 0.93 1"/>
+    <geom name="wall_corridor_end" type="box" pos="32.075 0 1.2" size="0.075 0.95 1.2" rgba="0.86 0.84 0.78 1"/>
+    <geom name="stair_door" type="box" pos="31.975 0 1.025" size="0.025 0.45 1.025" rgba="0.7 0.1 0.1 1"/>
+    <geom name="stair_door_frame_top" type="box" pos="31.965 0 2.085" size="0.035 0.55 0.035" rgba="0.95 0.95 0.93 1"/>
+    <geom name="end_window_sill" type="box" pos="31.94 0 2.165" size="0.06 0.5 0.015" rgba="0.95 0.95 0.93 1"/>
+    <!-- fire door header (a 0.3 m downstand) and its two leaves, open flat against the walls east of it -->
+    <geom name="fire_door_header" type="box" pos="16 0 2.25" size="0.05 0.8 0.15" rgba="0.86 0.84 0.78 1"/>
+    <geom name="fire_door_leaf_s" type="box" pos="16.45 -0.775 1.05" size="0.4 0.025 1.05" rgba="0.45 0.30 0.20 1"/>
+    <geom name="fire_door_leaf_n" type="box" pos="16.45 0.775 1.05" size="0.4 0.025 1.05" rgba="0.45 0.30 0.20 1"/>
+    <geom name="downlight_0" type="box" pos="1 0 2.385" size="0.1 0.1 0.015" rgba="1 1 0.95 1"/>
+    <geom name="downlight_1" type="box" pos="3 0 2.385" size="0.1 0.1 0.015" rgba="1 1 0.95 1"/>
+    <geom name="downlight_2" type="box" pos="5 0 2.385" size="0.1 0.1 0.015" rgba="1 1 0.95 1"/>
+    <geom name="downlight_3" type="box" pos="7 0 2.385" size="0.1 0.1 0.015" rgba="1 1 0.95 1"/>
+    <geom name="downlight_4" type="box" pos="9 0 2.385" size="0.1 0.1 0.015" rgba="1 1 0.95 1"/>
+    <geom name="downlight_5" type="box" pos="11 0 2.385" size="0.1 0.1 0.015" rgba="1 1 0.95 1"/>
+    <geom name="downlight_6" type="box" pos="13 0 2.385" size="0.1 0.1 0.015" rgba="1 1 0.95 1"/>
+    <geom name="downlight_7" type="box" pos="15 0 2.385" size="0.1 0.1 0.015" rgba="1 1 0.95 1"/>
+    <geom name="downlight_8" type="box" pos="17 0 2.385" size="0.1 0.1 0.015" rgba="1 1 0.95 1"/>
+    <geom name="downlight_9" type="box" pos="19 0 2.385" size="0.1 0.1 0.015" rgba="1 1 0.95 1"/>
+    <geom name="downlight_10" type="box" pos="21 0 2.385" size="0.1 0.1 0.015" rgba="1 1 0.95 1"/>
+    <geom name="downlight_11" type="box" pos="23 0 2.385" size="0.1 0.1 0.015" rgba="1 1 0.95 1"/>
+    <geom name="downlight_12" type="box" pos="25 0 2.385" size="0.1 0.1 0.015" rgba="1 1 0.95 1"/>
+    <geom name="downlight_13" type="box" pos="27 0 2.385" size="0.1 0.1 0.015" rgba="1 1 0.95 1"/>
+    <geom name="downlight_14" type="box" pos="29 0 2.385" size="0.1 0.1 0.015" rgba="1 1 0.95 1"/>
+    <geom name="downlight_15" type="box" pos="31 0 2.385" size="0.1 0.1 0.015" rgba="1 1 0.95 1"/>
+    <geom name="fire_extinguisher_cabinet" type="box" pos="23.9 -0.725 0.9" size="0.3 0.075 0.3" rgba="0.7 0.15 0.12 1"/>
+    <geom name="housekeeping_cart" type="box" pos="9.6 0.525 0.5" size="0.6 0.225 0.5" rgba="0.55 0.55 0.6 1"/>
+  </worldbody>
+</mujoco>
