@@ -7,14 +7,15 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
+#include "slam/config_rule.h"
+
 namespace nodlab::slam {
 
 namespace {
 
 const AccelBiasConfig& Checked(const AccelBiasConfig& c) {
   const auto require = [](bool ok, const char* field, const char* rule) {
-    if (!ok)
-      throw std::invalid_argument(std::string("AccelBiasConfig::") + field + " must be " + rule);
+    RequireField(ok, "AccelBiasConfig", field, rule);
   };
   require(c.initial_sigma_mps2 > 0.0, "initial_sigma_mps2", "> 0");
   require(c.random_walk_mps2_per_rts >= 0.0, "random_walk_mps2_per_rts", ">= 0");

@@ -6,11 +6,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "slam/config_rule.h"
+
 namespace nodlab::slam {
 namespace {
 
 void Require(bool ok, const std::string& field, const std::string& rule) {
-  if (!ok) throw std::invalid_argument("AccelFilterConfig." + field + " must be " + rule);
+  RequireField(ok, "AccelFilterConfig", field, rule);
 }
 
 std::string NyquistRule(double nyquist_hz) {

@@ -4,13 +4,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "slam/config_rule.h"
+
 namespace nodlab::slam {
 namespace {
 
 const HeadingScaleConfig& Checked(const HeadingScaleConfig& c) {
   const auto require = [](bool ok, const char* field, const char* rule) {
-    if (!ok)
-      throw std::invalid_argument(std::string("HeadingScaleConfig::") + field + " must be " + rule);
+    RequireField(ok, "HeadingScaleConfig", field, rule);
   };
   require(c.initial_sigma > 0.0, "initial_sigma", "> 0");
   require(c.random_walk_per_rts >= 0.0, "random_walk_per_rts", ">= 0");

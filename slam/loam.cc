@@ -12,8 +12,25 @@ std::string Format(const char* fmt, double a, double b = 0.0) {
   return text;
 }
 
-MappingConfig WithTurnSigma(MappingConfig mapping, bool learn_heading_scale) {
-  mapping.report_turn_sigma = mapping.report_turn_sigma || learn_heading_scale;
+// Whether the sweeps' heading is held to the autopilot's: with its orientation, unless the
+// heading's sigmas are both 0.
+bool HoldsImuHeading(const SlamConfig& c) {
+  return c.use_imu && c.imu.orientation &&
+         (c.motion_sigma_imu_heading_rad > 0.0 || c.motion_sigma_imu_heading_per_turn > 0.0);
+}
+
+// The gyro's scale is learnt only where the sweeps' heading is held to the autopilot's; else the
+// estimator is off, passes the attitude through and reports no sigma.
+HeadingScaleConfig LearntWhereHeld(const SlamConfig& c) {
+  HeadingScaleConfig learnt = c.heading_scale;
+  learnt.enabled = learnt.enabled && HoldsImuHeading(c);
+  return learnt;
+}
+
+// The map's turn sigma is computed only where the gyro's scale is learnt from it.
+MappingConfig WithTurnSigma(const SlamConfig& c) {
+  MappingConfig mapping = c.mapping;
+  mapping.report_turn_sigma = mapping.report_turn_sigma || LearntWhereHeld(c).enabled;
   return mapping;
 }
 
@@ -26,20 +43,16 @@ Loam::Loam(const SlamConfig& config, const sensors::LidarMount& mount,
       assembler_(config.sweeps, mount),
       imu_(config.imu),
       odometry_(config.odometry),
-      mapping_(WithTurnSigma(config.mapping, config.heading_scale.enabled)),
+      mapping_(WithTurnSigma(config)),
       bias_(config.accel_bias),
-      heading_scale_(config.heading_scale),
+      heading_scale_(LearntWhereHeld(config)),
       T_world_sweep_start_(T_world_body_start),
       worker_(config.threaded_mapping ? std::make_unique<MappingWorker>(mapping_) : nullptr) {}
 
 void Loam::AddImu(const sensors::ImuSample& sample) {
-  if (UsesImuHeading()) {
-    sensors::ImuSample corrected = sample;
-    corrected.q_world_body = heading_scale_.Correct(sample.q_world_body);
-    imu_.Add(corrected);
-  } else {
-    imu_.Add(sample);
-  }
+  sensors::ImuSample corrected = sample;
+  corrected.q_world_body = heading_scale_.Correct(sample.q_world_body);
+  imu_.Add(corrected);
   Process();
 }
 
@@ -52,13 +65,7 @@ double Loam::HeadingSigmaPerTurn() const {
   return std::hypot(learnt.unmodelled_per_turn, heading_scale_.sigma());
 }
 
-// Whether the sweeps' heading is held to the autopilot's: with its orientation, unless the
-// heading's sigmas are both 0.
-bool Loam::UsesImuHeading() const {
-  return config_.use_imu && config_.imu.orientation &&
-         (config_.motion_sigma_imu_heading_rad > 0.0 ||
-          config_.motion_sigma_imu_heading_per_turn > 0.0);
-}
+bool Loam::UsesImuHeading() const { return HoldsImuHeading(config_); }
 
 void Loam::AddServo(const sensors::ServoSample& sample) {
   assembler_.AddServo(sample);
@@ -298,7 +305,8 @@ void Loam::TakeMapping(const MappingJob& job) {
     bias_.Update(job.t1_s - job.t0_s, x.tail<3>() - job.prior.mean.tail<3>(), job.prior_per_bias,
                  report.translation_information);
   }
-  if (report.registered && stats_.sweeps > 1 && job.imu.active() && UsesImuHeading()) {
+  if (report.registered && stats_.sweeps > 1 && job.imu.active() &&
+      heading_scale_.config().enabled) {
     LearnHeadingScale(job);
   }
   // The next sweep starts where this one ended, in the body frame at t1.

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "slam/config_rule.h"
+
 namespace nodlab::slam {
 namespace {
 
@@ -18,7 +20,7 @@ constexpr double kMaxCellsAcross = static_cast<double>(int64_t{1} << 20);
 using Cell = std::array<int64_t, 3>;
 
 void Require(bool ok, const std::string& field, const std::string& rule) {
-  if (!ok) throw std::invalid_argument("VoxelMapConfig." + field + " must be " + rule);
+  RequireField(ok, "VoxelMapConfig", field, rule);
 }
 
 void Validate(const VoxelMapConfig& c) {

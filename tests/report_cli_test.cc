@@ -251,6 +251,21 @@ TEST_CASE("the report is the same bytes for the same files, and --out puts it el
   CHECK(a == test::ReadFile(run.File("b.html")));
 }
 
+TEST_CASE("a heading scale the SLAM did not learn reads so, not as a learnt 0 %") {
+  test::TempDir run;
+  WriteFixtureRun(run, true);
+  // What slam.json holds where the heading is not held to the autopilot's (orientation off).
+  run.Write("slam.json",
+            "{\"sweeps\": 47, \"heading_scale_error\": 0.0, \"heading_scale_sigma\": 0.0}\n");
+  REQUIRE(test::RunNodlab({"report", run.path()}).exit_code == 0);
+  const std::string html = test::ReadFile(run.File("report.html"));
+  CHECK_THAT(html, Contains("<td>gyro heading scale error, learnt</td><td class=\"value\">not "
+                            "learnt</td>"));
+  CHECK(html.find("± 0.00 %") == std::string::npos);
+  CHECK_THAT(html, Contains("<td>accelerometer bias, learnt (body x, y, z)</td><td class=\"value "
+                            "na\">not available</td>"));  // none in the file
+}
+
 TEST_CASE("without SLAM outputs or metrics.json the report still renders, saying what is missing") {
   test::TempDir run;
   WriteFixtureRun(run, false);
