@@ -21,6 +21,7 @@ add_executable(nodlab_tests
   contact_culler_test.cc
   flight_test.cc
   gnuplot_figure_test.cc
+  gyro_scale_model_test.cc
   imu_compensator_test.cc
   imu_model_test.cc
   kd_tree_test.cc

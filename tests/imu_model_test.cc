@@ -6,50 +6,16 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <functional>
 #include <stdexcept>
 #include <utility>
 #include <vector>
 
 #include "sensors/imu_model.h"
+#include "tests/imu_test_support.h"
 
-using nodlab::sensors::ImuConfig;
-using nodlab::sensors::ImuModel;
-using nodlab::sensors::ImuSample;
-using nodlab::sensors::ImuTruth;
+using namespace nodlab::test::imu;
 
 namespace {
-
-constexpr double kDt_s = 1e-3;
-constexpr double kGravity_mps2 = 9.81;
-
-ImuConfig Quiet() {
-  ImuConfig config;
-  config.white_noise = false;
-  config.bias = false;
-  config.attitude_error = false;
-  config.gyro_scale_error = 0.0;
-  return config;
-}
-
-ImuTruth AtRest(double, double) {
-  ImuTruth truth;
-  truth.specific_force_body_mps2 = Eigen::Vector3d(0.0, 0.0, kGravity_mps2);
-  return truth;
-}
-
-// Feeds `steps` contiguous physics steps from t = 0; truth_of(start, end) gives each step's truth.
-std::vector<ImuSample> Run(ImuModel& imu, int64_t steps, double dt_s,
-                           const std::function<ImuTruth(double, double)>& truth_of = AtRest) {
-  std::vector<ImuSample> out;
-  for (int64_t i = 0; i < steps; ++i) {
-    ImuTruth truth = truth_of(i * dt_s, (i + 1) * dt_s);
-    truth.t_s = (i + 1) * dt_s;
-    truth.dt_s = dt_s;
-    if (auto sample = imu.Add(truth)) out.push_back(*sample);
-  }
-  return out;
-}
 
 // Non-overlapping Allan deviation at cluster size m.
 double AllanDeviation(const std::vector<double>& x, int m) {
@@ -64,27 +30,10 @@ double AllanDeviation(const std::vector<double>& x, int m) {
   return std::sqrt(sum_sq / (2.0 * (means.size() - 1)));
 }
 
-double StdDev(const std::vector<double>& x) {
-  double mean = 0.0;
-  for (double v : x) mean += v / x.size();
-  double var = 0.0;
-  for (double v : x) var += (v - mean) * (v - mean) / (x.size() - 1);
-  return std::sqrt(var);
-}
-
 double MeanSquare(const std::vector<double>& x) {
   double sum = 0.0;
   for (double v : x) sum += v * v;
   return sum / x.size();
-}
-
-// Roll and pitch that gravity in the estimated body frame implies, and the heading of body x.
-Eigen::Vector3d RollPitchYaw(const Eigen::Quaterniond& q_world_body) {
-  const Eigen::Matrix3d r = q_world_body.toRotationMatrix();
-  const Eigen::Vector3d up_body = r.transpose() * Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d x_world = r * Eigen::Vector3d::UnitX();
-  return {std::atan2(up_body.y(), up_body.z()), -std::asin(up_body.x()),
-          std::atan2(x_world.y(), x_world.x())};
 }
 
 }  // namespace
@@ -261,110 +210,6 @@ TEST_CASE("the attitude is the truth at t_k, with tilt and heading errors when e
     CHECK(MeanSquare(yaw1) == Approx(rw * rw * 1.0).epsilon(0.10));    // 2000 increments
     CHECK(MeanSquare(yaw10) == Approx(rw * rw * 10.0).epsilon(0.30));  // 200 increments
   }
-}
-
-TEST_CASE("a gyro's scale-factor error scales its rates and stays in the heading of each turn",
-          "[imu]") {
-  ImuConfig config = Quiet();
-  config.attitude_error = true;
-  config.tilt_error_rad = 0.0;
-  config.yaw_random_walk_rad_per_rts = 0.0;
-  config.gyro_scale_error = 0.01;
-  // Pitched 0.5 rad, turning back and forth about world z, heading phi(t) = 2 sin(t / 2): the
-  // heading error is (s_x sin^2 0.5 + s_z cos^2 0.5) phi(t), the world-z share of each axis's
-  // error, undone as the turn is; or nodding in roll at a fixed heading, which a
-  // real estimator corrects by gravity: no heading error at all. Each against the same seed
-  // without the scale error (whose attitude is the truth as the samples resolve it).
-  const auto phi = [](double t_s) { return 2.0 * std::sin(0.5 * t_s); };
-  const auto roll = [](double t_s) { return 0.3 * std::sin(2.0 * t_s); };
-  const auto fly = [&](const ImuConfig& c, bool turning) {
-    ImuModel imu(c, 3);
-    const Eigen::Vector3d axis = turning ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
-    const auto& angle = turning ? phi : roll;
-    const Eigen::Quaterniond pitch(
-        Eigen::AngleAxisd(turning ? 0.5 : 0.0, Eigen::Vector3d::UnitY()));
-    return Run(imu, 20'000, kDt_s, [&](double a_s, double b_s) {
-      ImuTruth truth;
-      truth.q_world_body = Eigen::AngleAxisd(angle(b_s), axis) * pitch;
-      truth.angular_velocity_body_radps =
-          pitch.conjugate() * axis * (angle(b_s) - angle(a_s)) / kDt_s;
-      return truth;
-    });
-  };
-  ImuConfig unscaled = config;
-  unscaled.gyro_scale_error = 0.0;
-  const Eigen::Vector3d s = ImuModel(config, 3).gyro_scale_error();
-  CHECK(std::abs(s.x() - s.z()) > 1e-4);
-  const double s_heading = s.x() * std::pow(std::sin(0.5), 2) + s.z() * std::pow(std::cos(0.5), 2);
-  for (const bool turning : {true, false}) {
-    const auto scaled = fly(config, turning), truth = fly(unscaled, turning);
-    REQUIRE(scaled.size() == 3000);
-    REQUIRE(truth.size() == 3000);
-    for (size_t k = 0; k < scaled.size(); ++k) {
-      const Eigen::AngleAxisd error(scaled[k].q_world_body * truth[k].q_world_body.conjugate());
-      const double expected_rad =
-          turning ? s_heading * RollPitchYaw(truth[k].q_world_body).z() : 0.0;
-      CHECK(error.angle() * error.axis().z() == Approx(expected_rad).epsilon(0).margin(1e-12));
-      CHECK(error.angle() * error.axis().head<2>().norm() < 1e-12);
-    }
-  }
-  // The rates themselves are the truth's means times (1 + s), axis by axis.
-  ImuModel quiet(Quiet(), 3);
-  ImuModel scaled(
-      [&] {
-        ImuConfig c = Quiet();
-        c.gyro_scale_error = 0.01;
-        return c;
-      }(),
-      3);
-  const auto spin = [](double, double) {
-    ImuTruth truth;
-    truth.angular_velocity_body_radps = Eigen::Vector3d(0.5, -1.0, 2.0);
-    return truth;
-  };
-  const auto a = Run(quiet, 1'000, kDt_s, spin), b = Run(scaled, 1'000, kDt_s, spin);
-  REQUIRE(a.size() == b.size());
-  for (size_t i = 0; i < a.size(); ++i) {
-    const Eigen::Vector3d expected =
-        (Eigen::Vector3d::Ones() + scaled.gyro_scale_error()).cwiseProduct(a[i].gyro_radps);
-    CHECK((b[i].gyro_radps - expected).norm() < 1e-12);
-  }
-}
-
-TEST_CASE("the scale factors have the configured sigma and move no other error's path", "[imu]") {
-  ImuConfig config;
-  config.gyro_scale_error = 0.02;
-  std::vector<double> drawn;
-  for (uint64_t seed = 1; seed <= 400; ++seed) {
-    const Eigen::Vector3d s = ImuModel(config, seed).gyro_scale_error();
-    drawn.insert(drawn.end(), {s.x(), s.y(), s.z()});
-  }
-  CHECK(StdDev(drawn) == Approx(0.02).epsilon(0.1));  // 1200 draws: 2 % standard error
-  // All other errors on, the same seed with and without the scale error: the accelerometer and
-  // the tilt are the same to the bit, the gyro differs by the scale times the rate alone.
-  const auto spin = [](double, double) {
-    ImuTruth truth;
-    truth.specific_force_body_mps2 = Eigen::Vector3d(0.0, 0.0, kGravity_mps2);
-    truth.angular_velocity_body_radps = Eigen::Vector3d(0.2, 0.1, -0.4);
-    return truth;
-  };
-  ImuConfig unscaled;
-  unscaled.gyro_scale_error = 0.0;
-  ImuModel plain(unscaled, 9), scaled(config, 9);
-  const auto a = Run(plain, 10'000, kDt_s, spin), b = Run(scaled, 10'000, kDt_s, spin);
-  REQUIRE(a.size() == b.size());
-  const Eigen::Vector3d s = scaled.gyro_scale_error();
-  for (size_t i = 0; i < a.size(); ++i) {
-    CHECK(a[i].accel_mps2 == b[i].accel_mps2);
-    const Eigen::Vector3d rate_error = s.cwiseProduct(Eigen::Vector3d(0.2, 0.1, -0.4));
-    CHECK((b[i].gyro_radps - a[i].gyro_radps - rate_error).norm() < 1e-12);
-    CHECK(RollPitchYaw(a[i].q_world_body)
-              .head<2>()
-              .isApprox(RollPitchYaw(b[i].q_world_body).head<2>(), 1e-9));
-  }
-  ImuConfig bad;
-  bad.gyro_scale_error = -0.01;
-  CHECK_THROWS_WITH(ImuModel(bad, 1), Catch::Contains("gyro_scale_error"));
 }
 
 TEST_CASE("one seed gives byte-identical samples and another seed differs", "[imu]") {
