@@ -12,6 +12,7 @@ add_executable(nodlab_tests
   lidar_odometry_test.cc
   lidar_mapping_test.cc
   mapping_faces_test.cc
+  mapping_turn_test.cc
   reversal_vibration_test.cc
   accel_bias_estimator_test.cc
   heading_scale_estimator_test.cc
