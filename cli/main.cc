@@ -1,8 +1,12 @@
 // nodlab: the command-line front end. Each subcommand lives in its own file; this one only
 // declares the interface and maps errors to exit codes.
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <optional>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -21,13 +25,59 @@ namespace {
 using nodlab::cli::kExitBadInput;
 using nodlab::cli::kExitInternal;
 
+// A seed is a whole number that fits 64 bits: CLI11 alone would wrap "-5" round and saturate
+// an overlong one, each a different run from the one asked for, silently.
+const CLI::Validator kSeed(
+    [](std::string& text) -> std::string {
+      uint64_t value = 0;
+      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+      if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
+        return "'" + text + "' is not a whole number from 0 to 18446744073709551615";
+      }
+      return "";
+    },
+    "SEED");
+
+// A finite number within +-limit: NaN passes any range check, and a pose at 1e300 m aborts the
+// ray caster.
+CLI::Validator FiniteWithin(double limit) {
+  return CLI::Validator(
+      [limit](std::string& text) -> std::string {
+        double value = 0.0;
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || error != std::errc() || end != text.data() + text.size() ||
+            !std::isfinite(value) || std::abs(value) > limit) {
+          return "'" + text + "' is not a finite number within +-" + CLI::detail::to_string(limit);
+        }
+        return "";
+      },
+      "NUMBER");
+}
+
+// The word where a command was expected that names none ("nodlab bogus"), which CLI11 reports
+// only as a missing subcommand.
+std::optional<std::string> UnknownCommand(CLI::App& app, int argc, char** argv) {
+  CLI::App* at = &app;
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') return std::nullopt;
+    const auto subs = at->get_subcommands([&](CLI::App* sub) { return sub->check_name(word); });
+    if (subs.empty()) {
+      if (at->get_require_subcommand_min() > 0) return word;
+      return std::nullopt;
+    }
+    at = subs.front();
+  }
+  return std::nullopt;
+}
+
 void AddRun(CLI::App& app, nodlab::cli::RunOptions& run, int& result) {
   CLI::App* cmd = app.add_subcommand(
       "run", "Fly a scenario and write scenario.yaml, ground_truth.tum, flight.json, metrics.json");
   cmd->add_option("scenario", run.scenario_path,
                   "scenario YAML file (default: scenarios/indoor_loop.yaml)");
   cmd->add_option("--out", run.out_dir, "output folder (default: runs/<scenario name>)");
-  cmd->add_option("--seed", run.seed, "override the scenario's seed");
+  cmd->add_option("--seed", run.seed, "override the scenario's seed")->check(kSeed);
   cmd->add_option("--speed", run.speed_mps, "override mission.speed_mps [m/s]");
   cmd->add_option("--turn-rate", run.turn_rate_radps, "override mission.turn_rate_radps [rad/s]");
   cmd->add_flag("--export", run.export_sensors,
@@ -65,7 +115,7 @@ void AddBench(CLI::App& app, BenchOptions& options, int& result) {
   rays->add_option("--scenario", options.scenario,
                    "scenario to fly (default: scenarios/indoor_loop.yaml)");
   rays->add_option("--duration", options.duration_s, "seconds of the mission to scan (default 30)")
-      ->check(CLI::Range(0.001, 1e6));
+      ->check(FiniteWithin(1e6) & CLI::Range(0.001, 1e6));
   rays->add_flag("--json", options.json, "print one JSON object (key rays_per_s)");
   CLI::App* slam = bench->add_subcommand(
       "slam", "SLAM core CPU per second of sensor data, by stage, and peak memory, one thread");
@@ -90,9 +140,10 @@ void AddScan(CLI::App& app, nodlab::cli::ScanOptions& scan, int& result) {
   cmd->add_option("world", scan.world, "MJCF world file")->required();
   cmd->add_option("--lidar-pose", scan.lidar_pose,
                   "optical centre X Y Z [m] ROLL PITCH YAW [rad], R = Rz(yaw) Ry(pitch) Rx(roll)")
-      ->required();
+      ->required()
+      ->check(FiniteWithin(1e5));
   cmd->add_flag("--no-noise", scan.no_noise, "no range noise (quantisation to 1 mm stays)");
-  cmd->add_option("--seed", scan.seed, "noise seed");
+  cmd->add_option("--seed", scan.seed, "noise seed")->check(kSeed);
   cmd->callback([&] { result = nodlab::cli::ScanWorld(scan); });
 }
 
@@ -152,6 +203,10 @@ int main(int argc, char** argv) {
   AddKeys(app, result);
   std::string map_run_dir;
   AddMapAccuracy(app, map_run_dir, result);
+  if (const auto unknown = UnknownCommand(app, argc, argv)) {
+    std::fprintf(stderr, "nodlab: unknown command '%s' (see --help)\n", unknown->c_str());
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -119,6 +119,9 @@ int PrintMapAccuracy(const std::string& run_dir) {
   } catch (const scenario::ConfigError& e) {
     throw InputError(e.what());
   }
+  if (!fs::exists(fs::path(run_dir) / "map.pcd") && !fs::exists(fs::path(run_dir) / "map.bt")) {
+    throw InputError(run_dir + ": no map.pcd or map.bt to score");
+  }
   const auto start = std::chrono::steady_clock::now();
   MapAccuracy scores;
   try {
@@ -141,8 +144,6 @@ int PrintMapAccuracy(const std::string& run_dir) {
         static_cast<unsigned long long>(o->occupied_voxels), o->recall,
         static_cast<unsigned long long>(o->known_on_surface));
   }
-  if (!scores.map_error && !scores.octomap)
-    std::printf("%s: no map.pcd or map.bt\n", run_dir.c_str());
   std::printf("scored in %.2f s\n", wall_s);
   return kExitOk;
 }

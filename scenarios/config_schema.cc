@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -16,9 +17,14 @@ namespace fs = std::filesystem;
 
 int Line(const YAML::Node& node) { return node.Mark().line + 1; }
 
+// A scalar written as a number or a flag: plain, not quoted and not tagged (seed: "1" is a
+// string, and a typed field that took it would hide a mistake).
+bool IsPlainScalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "?"; }
+
 std::string Text(const YAML::Node& node) {
+  if (node.IsScalar() && !IsPlainScalar(node)) return "the string '" + node.Scalar() + "'";
   if (node.IsScalar()) return "'" + node.Scalar() + "'";
-  if (node.IsSequence()) return "a list";
+  if (node.IsSequence()) return "a list of " + std::to_string(node.size());
   if (node.IsMap()) return "a mapping";
   return "nothing";
 }
@@ -31,7 +37,8 @@ std::string RangeText(double min, double max) {
 
 double ParseNumber(const YAML::Node& node, double min, double max) {
   double value = 0.0;
-  if (!node.IsScalar() || !YAML::convert<double>::decode(node, value) || !std::isfinite(value)) {
+  if (!IsPlainScalar(node) || !YAML::convert<double>::decode(node, value) ||
+      !std::isfinite(value)) {
     throw ConfigError("expected a number, got " + Text(node));
   }
   if (value < min || value > max) {
@@ -111,7 +118,7 @@ void ConfigSchema::Integer(const std::string& key, uint64_t* value, uint64_t min
   Add({key, "integer", "[" + std::to_string(min) + ", " + std::to_string(max) + "]", doc,
        [=](const YAML::Node& n, const Source&, Origins*) {
          uint64_t v = 0;
-         if (!n.IsScalar() || n.Scalar().empty() || n.Scalar()[0] == '-' ||
+         if (!IsPlainScalar(n) || n.Scalar().empty() || n.Scalar()[0] == '-' ||
              !YAML::convert<uint64_t>::decode(n, v)) {
            throw ConfigError("expected a non-negative integer, got " + Text(n));
          }
@@ -128,7 +135,7 @@ void ConfigSchema::Flag(const std::string& key, bool* value, const std::string& 
   Add({key, "bool", "true|false", doc,
        [=](const YAML::Node& n, const Source&, Origins*) {
          bool v = false;
-         if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) {
+         if (!IsPlainScalar(n) || !YAML::convert<bool>::decode(n, v)) {
            throw ConfigError("expected true or false, got " + Text(n));
          }
          *value = v;
@@ -207,9 +214,16 @@ void ConfigSchema::ParseInto(const Field& field, const YAML::Node& value, const 
 
 void ConfigSchema::CheckKnownKeys(const YAML::Node& node, const std::string& prefix,
                                   const std::string& file) const {
+  // yaml-cpp keeps the first of two equal keys and drops the second without a word.
+  std::map<std::string, int> first_line;
   for (const auto& entry : node) {
     const std::string key = prefix + entry.first.as<std::string>();
     const std::string where = file + ":" + std::to_string(Line(entry.first)) + ": ";
+    const auto [seen, fresh] = first_line.emplace(key, Line(entry.first));
+    if (!fresh) {
+      throw ConfigError(where + key + ": given twice (first at line " +
+                        std::to_string(seen->second) + ")");
+    }
     if (Find(key)) continue;
     const bool is_section = std::any_of(fields_.begin(), fields_.end(), [&](const Field& f) {
       return f.key.compare(0, key.size() + 1, key + ".") == 0;

@@ -271,12 +271,21 @@ Scenario DefaultScenario() {
 
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
   if (!fs::is_regular_file(path)) throw ConfigError(path + ": no such scenario file");
-  YAML::Node root;
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::LoadFile(path);
+    documents = YAML::LoadAllFromFile(path);
   } catch (const YAML::Exception& e) {
     throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
+  // An empty file is a mistake, not the defaults; a second document would be ignored.
+  if (documents.empty() || documents.front().IsNull()) {
+    throw ConfigError(path + ": empty scenario (no keys; the defaults are `nodlab keys`)");
+  }
+  if (documents.size() > 1) {
+    throw ConfigError(path + ":" + std::to_string(documents[1].Mark().line + 1) +
+                      ": a second YAML document; a scenario is one");
+  }
+  const YAML::Node& root = documents.front();
   Scenario s = DefaultScenario();
   s.file = path;
   ConfigSchema schema = Bind(&s);

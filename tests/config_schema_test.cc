@@ -83,7 +83,8 @@ TEST_CASE("bad scenario input names the file, the line and the key") {
   CHECK_THAT(error("mission:\n  speed_mps: 9\n"),
              Equals(file + ":3: mission.speed_mps: must be in [0.05, 5], got 9"));
   CHECK_THAT(error("mission:\n  waypoints_m:\n    - [1, 2, 3]\n    - [1, 2]\n"),
-             Equals(file + ":5: mission.waypoints_m[1]: expected a list of 3 numbers, got a list"));
+             Equals(file + ":5: mission.waypoints_m[1]: expected a list of 3 numbers, got a list "
+                           "of 2"));
   CHECK_THAT(error("environment: indoors\n"),
              Equals(file + ":2: environment: expected one of indoor|outdoor, got 'indoors'"));
   CHECK_THAT(error("seed: -3\n"), Contains(":2: seed: expected a non-negative integer"));
@@ -94,6 +95,28 @@ TEST_CASE("bad scenario input names the file, the line and the key") {
   CHECK_THAT(error("output:\n  ground_truth_rate_hz: 300\n"),
              Contains("must divide the physics rate"));
   CHECK_THAT(error("mission: [unclosed\n"), Contains("not valid YAML"));
+  // What yaml-cpp alone would take silently: the second of two equal keys dropped, a quoted or
+  // tagged string read as a number, a second document ignored.
+  CHECK_THAT(error("seed: 1\nseed: 2\n"), Equals(file + ":3: seed: given twice (first at line 2)"));
+  CHECK_THAT(error("servo: {nod: true, nod: false}\n"),
+             Equals(file + ":2: servo.nod: given twice (first at line 2)"));
+  CHECK_THAT(error("seed: \"1\"\n"),
+             Equals(file + ":2: seed: expected a non-negative integer, got the string '1'"));
+  CHECK_THAT(error("mission:\n  speed_mps: !!str 1\n"),
+             Equals(file + ":3: mission.speed_mps: expected a number, got the string '1'"));
+  CHECK_THAT(error("servo:\n  nod: 'false'\n"),
+             Equals(file + ":3: servo.nod: expected true or false, got the string 'false'"));
+  CHECK_THAT(error("seed: 1\n---\nseed: 3\n"),
+             Equals(file + ":4: a second YAML document; a scenario is one"));
+}
+
+TEST_CASE("an empty scenario file is refused, not flown with the defaults") {
+  test::TempDir dir;
+  for (const std::string body : {"", "# only a comment\n", "---\n"}) {
+    const std::string path = dir.Write("empty.yaml", body);
+    CHECK_THROWS_WITH(scenario::LoadScenario(path, {}),
+                      Equals(path + ": empty scenario (no keys; the defaults are `nodlab keys`)"));
+  }
 }
 
 TEST_CASE("the resolved scenario reads back to the same values") {

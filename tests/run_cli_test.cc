@@ -117,7 +117,8 @@ TEST_CASE("without SLAM metrics.json keeps the keys, the trajectory figures null
   }
 }
 
-TEST_CASE("ground_truth.tum holds the pose at 200 Hz, and metrics.json agrees with nodlab metrics") {
+TEST_CASE(
+    "ground_truth.tum holds the pose at 200 Hz, and metrics.json agrees with nodlab metrics") {
   test::TempDir dir;
   REQUIRE(
       test::RunNodlab({"run", test::SourcePath("scenarios/room_turn.yaml"), "--out", dir.path()})
@@ -196,6 +197,11 @@ TEST_CASE("bad input gets one line naming file, key and line, exit code 2, nothi
        "--set: mission.speed_mps: expected a number"},
       {"world: room.xml\n", {"--speed", "-1"}, "--set: mission.speed_mps: must be in"},
       {"world: room.xml\nmission: [\n", {}, s + ":3: not valid YAML"},
+      // CLI11 alone wraps a negative seed round and saturates an overlong one.
+      {"world: room.xml\n", {"--seed", "-5"}, "--seed: '-5' is not a whole number"},
+      {"world: room.xml\n",
+       {"--seed", "99999999999999999999999"},
+       "--seed: '99999999999999999999999' is not a whole number"},
   };
   for (const Case& c : cases) {
     dir.Write("s.yaml", c.yaml);
@@ -232,10 +238,13 @@ TEST_CASE("a crash stops the run with the time and the geom hit, keeping what wa
   CHECK(metrics["slam_cpu_s"].get<double>() > 0);
 }
 
-TEST_CASE("help lists the subcommands and the options of run") {
+TEST_CASE("help lists the subcommands and the options of run, and an unknown one is named") {
   const test::CliResult top = test::RunNodlab({"--help"});
   CHECK(top.exit_code == 0);
   for (const char* word : {"run", "bench", "metrics", "keys"}) CHECK_THAT(top.out, Contains(word));
+  const test::CliResult unknown = test::RunNodlab({"bench", "bogus"});
+  CHECK(unknown.exit_code == 2);
+  CHECK(unknown.err == "nodlab: unknown command 'bogus' (see --help)\n");
   const test::CliResult run = test::RunNodlab({"run", "--help"});
   for (const char* word : {"--out", "--seed", "--speed", "--turn-rate", "--set"}) {
     CHECK_THAT(run.out, Contains(word));

@@ -68,13 +68,24 @@ TEST_CASE("nodlab scan adds noise unless told not to, and a seed repeats it", "[
   CHECK(with({"--no-noise", "--seed", "3"}) == with({"--no-noise", "--seed", "4"}));
 }
 
-TEST_CASE("nodlab scan refuses a missing world with one line and exit code 2", "[sensors]") {
+TEST_CASE("nodlab scan refuses a missing world or a bad pose with one line and exit code 2",
+          "[sensors]") {
   const test::CliResult r =
       test::RunNodlab({"scan", "/no/such/world.xml", "--lidar-pose", "0", "0", "1", "0", "0", "0"});
   CHECK(r.exit_code == 2);
   CHECK(r.out.empty());
   CHECK_THAT(r.err, Contains("/no/such/world.xml"));
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  // A pose that is no number, or one far outside any building, which the ray caster aborts on.
+  for (const char* z : {"nan", "1e300"}) {
+    const test::CliResult pose =
+        test::RunNodlab({"scan", test::SourcePath("sim/worlds/closed_room.xml"), "--lidar-pose",
+                         "0", "0", z, "0", "0", "0"});
+    CHECK(pose.exit_code == 2);
+    CHECK(pose.out.empty());
+    CHECK(pose.err == "nodlab: --lidar-pose: '" + std::string(z) +
+                          "' is not a finite number within +-100000 (see --help)\n");
+  }
 }
 
 TEST_CASE("nodlab bench rays --json reports rays_per_s", "[sensors]") {

@@ -43,7 +43,11 @@ std::optional<json> ReadJson(const fs::path& path) {
     if (!j.is_object()) throw ReportInputError(path.string() + ": expected a JSON object");
     return j;
   } catch (const json::parse_error& e) {
-    throw ReportInputError(path.string() + ": " + e.what());
+    // The parser's own message less its "[json.exception.parse_error.101] " tag.
+    const std::string what = e.what();
+    const size_t tag_end = what.find("] ");
+    throw ReportInputError(path.string() + ": " +
+                           (tag_end == std::string::npos ? what : what.substr(tag_end + 2)));
   }
 }
 
