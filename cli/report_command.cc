@@ -28,6 +28,7 @@ int ReportRun(const ReportOptions& options) {
   if (!options.out_file.empty() && !folder.empty() && !std::filesystem::is_directory(folder)) {
     throw InputError("--out " + out + ": no folder " + folder.string());
   }
+  if (std::filesystem::is_directory(out)) throw InputError("--out " + out + ": is a folder");
   WriteRunReport(options.run_dir, out);
   return kExitOk;
 }

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/output_folder.h"
 #include "cli/peak_memory.h"
 #include "cli/prepared_run.h"
 #include "cli/report_command.h"
@@ -147,7 +148,7 @@ int RunScenario(const RunOptions& options) {
   }
   const fs::path out = options.out_dir.empty() ? fs::path("runs") / fs::path(path).stem()
                                                : fs::path(options.out_dir);
-  fs::create_directories(out);
+  PrepareOutputFolder(out);
   WriteText(out / "scenario.yaml", scenario::ScenarioToYaml(run.scenario));
 
   sim::Simulation& sim = *run.simulation;

@@ -98,6 +98,13 @@ TEST_CASE("the same scenario and seed give byte-identical files, and scenario.ya
 
 TEST_CASE("without SLAM metrics.json keeps the keys, the trajectory figures null") {
   test::TempDir dir;
+  // An earlier run's SLAM files in the same folder: this run writes none, so they must go, or the
+  // report would draw them as this run's. A file of the user's own stays.
+  for (const char* stale : {"estimate.tum", "slam.json", "map.pcd", "map.bt", "export/imu.csv"}) {
+    fs::create_directories(fs::path(dir.File(stale)).parent_path());
+    dir.Write(stale, "from an earlier run\n");
+  }
+  dir.Write("notes.txt", "mine\n");
   REQUIRE(test::RunNodlab({"run", test::SourcePath("scenarios/room_turn.yaml"), "--out", dir.path(),
                            "--set", "slam.enabled=false"})
               .exit_code == 0);
@@ -110,6 +117,12 @@ TEST_CASE("without SLAM metrics.json keeps the keys, the trajectory figures null
   CHECK(metrics["environment"] == "indoor");
   CHECK(metrics["max_speed_mps"].get<double>() > 0.9);
   CHECK(metrics["sim_time_s"].get<double>() > 40);
+  for (const char* stale : {"estimate.tum", "slam.json", "map.pcd", "map.bt", "export"}) {
+    INFO(stale);
+    CHECK_FALSE(fs::exists(dir.File(stale)));
+  }
+  CHECK(test::ReadFile(dir.File("notes.txt")) == "mine\n");
+  CHECK(fs::exists(dir.File("report.html")));  // not stopped by the stale slam.json
   // Every file in the folder is one the run names: no temporary is left behind.
   for (const fs::directory_entry& e : fs::directory_iterator(dir.path())) {
     INFO(e.path().filename());
@@ -214,6 +227,37 @@ TEST_CASE("bad input gets one line naming file, key and line, exit code 2, nothi
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
     CHECK_FALSE(fs::exists(dir.File("out")));
   }
+}
+
+TEST_CASE("an --out that cannot take the run is refused before the flight, naming it") {
+  test::TempDir dir;
+  dir.Write("room.xml", test::BoxRoomWorld(3, 3));
+  const std::string s = dir.Write("s.yaml", "world: room.xml\n");
+  const std::string file = dir.Write("file", "x\n");
+  fs::create_directories(dir.File("taken/map.pcd"));
+  fs::create_directories(dir.File("blocked"));
+  dir.Write("blocked/export", "x\n");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--out", file}, "--out " + file + ": not a folder"},
+      {{"--out", file + "/sub"}, "--out " + file + "/sub: cannot create it: "},
+      {{"--out", dir.File("taken")},
+       "--out " + dir.File("taken") + ": " + dir.File("taken/map.pcd") +
+           " is a folder, where the run writes a file"},
+      {{"--out", dir.File("blocked"), "--export"},
+       "--out " + dir.File("blocked") + ": " + dir.File("blocked/export") +
+           " is a file, where the run writes a folder"},
+  };
+  for (const auto& [args, expected] : cases) {
+    std::vector<std::string> all = {"run", s};
+    all.insert(all.end(), args.begin(), args.end());
+    const test::CliResult r = test::RunNodlab(all);
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, StartsWith("nodlab: " + expected));
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
+  CHECK_FALSE(fs::exists(dir.File("taken/scenario.yaml")));
+  CHECK_FALSE(fs::exists(dir.File("blocked/scenario.yaml")));
 }
 
 TEST_CASE("a crash stops the run with the time and the geom hit, keeping what was recorded") {
