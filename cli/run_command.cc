@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/interrupt_watch.h"
 #include "cli/output_folder.h"
 #include "cli/peak_memory.h"
 #include "cli/prepared_run.h"
@@ -56,7 +57,7 @@ class ProgressLine {
 };
 
 // Sim-time figures only, so the file is as deterministic as the flight itself.
-nlohmann::json FlightJson(const sim::Simulation& sim) {
+nlohmann::json FlightJson(const sim::Simulation& sim, int interrupted_by) {
   const sim::FlightStats& st = sim.stats();
   nlohmann::json j = {
       {"status", sim::FlightStatusName(sim.status())},
@@ -68,6 +69,7 @@ nlohmann::json FlightJson(const sim::Simulation& sim) {
       {"max_tracking_error_m", st.max_tracking_error_m},
       {"landing_error_m", st.landing_error_m},
   };
+  if (interrupted_by != 0) j["interrupted_by"] = SignalName(interrupted_by);
   if (sim.crash()) {
     const sim::Contact& c = *sim.crash();
     j["crash"] = {{"t_s", sim.time_s()},
@@ -84,9 +86,12 @@ void WriteText(const fs::path& path, const std::string& text) {
   if (!out) throw std::runtime_error(path.string() + ": write failed");
 }
 
-std::string FailureLine(const sim::Simulation& sim) {
+std::string FailureLine(const sim::Simulation& sim, int interrupted_by) {
   char line[512];
-  if (sim.crash()) {
+  if (interrupted_by != 0) {
+    std::snprintf(line, sizeof(line), "interrupted by %s at t=%.3f s", SignalName(interrupted_by),
+                  sim.time_s());
+  } else if (sim.crash()) {
     const sim::Contact& c = *sim.crash();
     std::snprintf(line, sizeof(line), "crash at t=%.3f s: %s hit '%s' at (%.2f, %.2f, %.2f)",
                   sim.time_s(), c.vehicle_geom.c_str(), c.world_geom.c_str(), c.position_m.x(),
@@ -164,7 +169,8 @@ int RunScenario(const RunOptions& options) {
   record();
   std::unique_ptr<SlamSession> slam;
   if (run.scenario.slam_enabled) slam = std::make_unique<SlamSession>(run.scenario, sim, out);
-  while (sim.running()) {
+  const InterruptWatch interrupt;
+  while (sim.running() && interrupt.received() == 0) {
     sim.Step();
     if (sim.step_count() % decimation == 0) record();
     if (slam) slam->Observe(sim);
@@ -174,7 +180,8 @@ int RunScenario(const RunOptions& options) {
   ground_truth.Close();
   if (slam) slam->Finish(out.string());
   const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
-  WriteText(out / "flight.json", FlightJson(sim).dump(2) + "\n");
+  const int interrupted_by = interrupt.received();
+  WriteText(out / "flight.json", FlightJson(sim, interrupted_by).dump(2) + "\n");
   // Wall-clock figures differ from run to run: kept apart from the byte-identical files.
   const nlohmann::json timing = {{"wall_time_s", wall_s},
                                  {"realtime_factor", wall_s > 0 ? sim.time_s() / wall_s : 0.0}};
@@ -224,9 +231,10 @@ int RunScenario(const RunOptions& options) {
     std::fprintf(stderr, "nodlab run: no report.html: %s\n", e.what());
   }
   if (sim.status() != sim::FlightStatus::kLanded) {
-    std::fprintf(stderr, "nodlab run: %s; kept what was recorded in %s\n", FailureLine(sim).c_str(),
-                 out.string().c_str());
-    return kExitRunFailed;
+    std::fprintf(stderr, "nodlab run: %s; kept what was recorded in %s\n",
+                 FailureLine(sim, interrupted_by).c_str(), out.string().c_str());
+    // As a shell reports a process the signal ended.
+    return interrupted_by != 0 ? 128 + interrupted_by : kExitRunFailed;
   }
   return CheckGate(run.scenario, scored);
 }

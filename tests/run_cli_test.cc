@@ -3,12 +3,17 @@
 // nothing written.
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
+
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "metrics/metrics_json.h"
+#include "metrics/tum_trajectory.h"
 #include "tests/test_support.h"
 
 using namespace nodlab;
@@ -280,6 +285,32 @@ TEST_CASE("a crash stops the run with the time and the geom hit, keeping what wa
   CHECK(metrics["loop_closure_drift_pct"].is_null());
   CHECK(metrics["max_speed_mps"].get<double>() > 0.5);
   CHECK(metrics["slam_cpu_s"].get<double>() > 0);
+}
+
+TEST_CASE("a run stopped by SIGTERM says so and keeps complete files of what it recorded") {
+  test::TempDir dir;
+  // At 0.3 m/s the default mission lasts about 400 s of sim time, many seconds of wall time, so
+  // the signal after 1.5 s falls mid-flight.
+  const std::string command =
+      "timeout --preserve-status -s TERM 1.5 '" + std::string(NODLAB_BINARY) + "' run '" +
+      test::SourcePath("scenarios/indoor_loop.yaml") + "' --speed 0.3 --out '" + dir.File("out") +
+      "' >'" + dir.File("stdout") + "' 2>'" + dir.File("stderr") + "' </dev/null";
+  const int status = std::system(command.c_str());
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 128 + SIGTERM);
+  const std::string err = test::ReadFile(dir.File("stderr"));
+  CHECK_THAT(err, StartsWith("nodlab run: interrupted by SIGTERM at t="));
+  CHECK_THAT(err, Contains("; kept what was recorded in " + dir.File("out")));
+  CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+  // Whole lines to the last: every pose reads back, up to the instant it stopped.
+  const metrics::Trajectory truth = metrics::ReadTum(dir.File("out/ground_truth.tum"));
+  REQUIRE(truth.poses.size() > 10);
+  const nlohmann::json flight = ReadJson(dir.File("out/flight.json"));
+  CHECK(flight["interrupted_by"] == "SIGTERM");
+  CHECK(flight["status"] == "flying");
+  CHECK(truth.poses.back().t_s == Approx(flight["sim_time_s"].get<double>()).margin(0.005));
+  CHECK(metrics::ReadTum(dir.File("out/estimate.tum")).poses.size() > 2);
+  CHECK(ReadJson(dir.File("out/metrics.json"))["loop_closure_drift_pct"].is_null());
 }
 
 TEST_CASE("help lists the subcommands and the options of run, and an unknown one is named") {
