@@ -1,6 +1,7 @@
 #include "sim/world_model.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -34,6 +35,31 @@ void CheckStatic(const std::string& path, const XMLElement* e) {
                      std::string(c->Name()) + "> is not allowed");
     }
     CheckStatic(path, c);
+  }
+}
+
+// MuJoCo reads "nan" or "inf" as a number, only warning on stdout, and the flight then ends in a
+// crash at a NaN position: refused here, naming the element and its attribute. Attributes that
+// name things are skipped (a geom may be called "inf").
+void CheckFinite(const std::string& path, const XMLElement* e) {
+  static const std::set<std::string> kNames = {"name", "class",   "childclass", "file",  "material",
+                                               "mesh", "texture", "hfield",     "joint", "body",
+                                               "site", "geom",    "target",     "type",  "content"};
+  for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    for (const tinyxml2::XMLAttribute* a = c->FirstAttribute(); a; a = a->Next()) {
+      if (kNames.count(a->Name())) continue;
+      std::istringstream tokens(a->Value());
+      std::string token;
+      while (tokens >> token) {
+        char* end = nullptr;
+        const double v = std::strtod(token.c_str(), &end);
+        if (*end == '\0' && !std::isfinite(v)) {
+          throw SimError(Where(path, c) + ": <" + std::string(c->Name()) + "> " + a->Name() +
+                         ": '" + token + "' is not a finite number");
+        }
+      }
+    }
+    CheckFinite(path, c);
   }
 }
 
@@ -121,6 +147,7 @@ WorldModel WorldModel::Load(const std::string& world_path, const std::string& ve
   ParseFile(world.string(), "world", &doc);
   XMLElement* root = doc.RootElement();
   CheckStatic(world.string(), root);
+  CheckFinite(world.string(), root);
   bool degrees = true;
   const std::string mesh_dir = TakeOverCompiler(root, world.parent_path(), &degrees);
   if (degrees) AnglesToRadians(root);
@@ -136,6 +163,7 @@ WorldModel WorldModel::Load(const std::string& world_path, const std::string& ve
   WriteFile(scratch->path() / "world.xml", world_text.CStr());
   XMLDocument vehicle;
   ParseFile(fs::absolute(vehicle_path).string(), "vehicle model", &vehicle);
+  CheckFinite(fs::absolute(vehicle_path).string(), vehicle.RootElement());
   SetServoAxis(fs::absolute(vehicle_path).string(), &vehicle, servo_axis);
   tinyxml2::XMLPrinter vehicle_text;
   vehicle.Print(&vehicle_text);

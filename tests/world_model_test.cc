@@ -124,4 +124,20 @@ TEST_CASE("bad worlds are refused with the file and line named") {
   CHECK_THROWS_WITH(sim::WorldModel::Load(missing_mesh, kVehicle),
                     Contains("missing_mesh.xml") && Contains("gone.stl"));
   CHECK_THROWS_AS(sim::WorldModel::Load(moving, kVehicle), sim::SimError);
+  // MuJoCo alone takes these with a warning on stdout; a geom named "inf" is no number.
+  const std::string not_finite =
+      dir.Write("not_finite.xml",
+                "<mujoco>\n<worldbody>\n<geom name=\"inf\" type=\"plane\" size=\"5 5 .1\"/>\n"
+                "<geom type=\"box\" size=\"1 1 1\" pos=\"0 0 NaN\"/>\n</worldbody></mujoco>\n");
+  CHECK_THROWS_WITH(sim::WorldModel::Load(not_finite, kVehicle),
+                    Contains("not_finite.xml:4: <geom> pos: 'NaN' is not a finite number"));
+  const std::string infinite =
+      dir.Write("infinite.xml",
+                "<mujoco><worldbody><geom type=\"box\" size=\"1 inf 1\"/></worldbody></mujoco>");
+  CHECK_THROWS_WITH(sim::WorldModel::Load(infinite, kVehicle),
+                    Contains("infinite.xml:1: <geom> size: 'inf' is not a finite number"));
+  const std::string named_inf = dir.Write("named_inf.xml",
+                                          "<mujoco><worldbody><geom name=\"inf\" type=\"plane\" "
+                                          "size=\"5 5 .1\"/></worldbody></mujoco>");
+  CHECK_NOTHROW(sim::WorldModel::Load(named_inf, kVehicle));
 }
