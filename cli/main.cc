@@ -27,16 +27,18 @@ using nodlab::cli::kExitInternal;
 
 // A seed is a whole number that fits 64 bits: CLI11 alone would wrap "-5" round and saturate
 // an overlong one, each a different run from the one asked for, silently.
-const CLI::Validator kSeed(
-    [](std::string& text) -> std::string {
-      uint64_t value = 0;
-      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-      if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
-        return "'" + text + "' is not a whole number from 0 to 18446744073709551615";
-      }
-      return "";
-    },
-    "SEED");
+CLI::Validator Seed() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        uint64_t value = 0;
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
+          return "'" + text + "' is not a whole number from 0 to 18446744073709551615";
+        }
+        return "";
+      },
+      "SEED");
+}
 
 // A finite number within +-limit: NaN passes any range check, and a pose at 1e300 m aborts the
 // ray caster.
@@ -77,7 +79,7 @@ void AddRun(CLI::App& app, nodlab::cli::RunOptions& run, int& result) {
   cmd->add_option("scenario", run.scenario_path,
                   "scenario YAML file (default: scenarios/indoor_loop.yaml)");
   cmd->add_option("--out", run.out_dir, "output folder (default: runs/<scenario name>)");
-  cmd->add_option("--seed", run.seed, "override the scenario's seed")->check(kSeed);
+  cmd->add_option("--seed", run.seed, "override the scenario's seed")->check(Seed());
   cmd->add_option("--speed", run.speed_mps, "override mission.speed_mps [m/s]");
   cmd->add_option("--turn-rate", run.turn_rate_radps, "override mission.turn_rate_radps [rad/s]");
   cmd->add_flag("--export", run.export_sensors,
@@ -143,7 +145,7 @@ void AddScan(CLI::App& app, nodlab::cli::ScanOptions& scan, int& result) {
       ->required()
       ->check(FiniteWithin(1e5));
   cmd->add_flag("--no-noise", scan.no_noise, "no range noise (quantisation to 1 mm stays)");
-  cmd->add_option("--seed", scan.seed, "noise seed")->check(kSeed);
+  cmd->add_option("--seed", scan.seed, "noise seed")->check(Seed());
   cmd->callback([&] { result = nodlab::cli::ScanWorld(scan); });
 }
 

@@ -176,11 +176,12 @@ int RunScenario(const RunOptions& options) {
     if (slam) slam->Observe(sim);
     progress.Update(sim.time_s());
   }
+  // Read once, here: a signal while the files are written lets them finish.
+  const int interrupted_by = interrupt.received();
   progress.Finish();
   ground_truth.Close();
   if (slam) slam->Finish(out.string());
   const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
-  const int interrupted_by = interrupt.received();
   WriteText(out / "flight.json", FlightJson(sim, interrupted_by).dump(2) + "\n");
   // Wall-clock figures differ from run to run: kept apart from the byte-identical files.
   const nlohmann::json timing = {{"wall_time_s", wall_s},
