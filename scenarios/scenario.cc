@@ -109,6 +109,9 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
             "where the IMU's heading is used (0: as slam.start_sigma_rad)");
   c->Number("slam.gravity_sigma_rad", &k.mapping.gravity_sigma_rad, 0.0, 1.0,
             "how far a sweep's start may tilt from the autopilot's gravity [rad] (0: not held)");
+  c->Number("slam.line_split_spread_m", &k.mapping.line_split_spread_m, 0.0, 1.0,
+            "map edge neighbours spread wider than this across their line [m] are two parallel "
+            "edges: the line is taken through those on the feature's side (0: off)");
   c->Number("slam.plane_line_ratio", &k.mapping.plane_line_ratio, 0.0, 1.0,
             "a map plane whose neighbours lie on one line (middle eigenvalue under this "
             "fraction of the largest) is fitted to more neighbours (0: off)");

@@ -55,6 +55,29 @@ LidarMapping::LidarMapping(const MappingConfig& config)
   if (config.start_stride < 1) {
     throw std::invalid_argument("MappingConfig::start_stride must be at least 1");
   }
+  if (!(config.line_split_spread_m >= 0.0)) {
+    throw std::invalid_argument("MappingConfig::line_split_spread_m must be >= 0");
+  }
+}
+
+// The covariance of the neighbours: its eigen-analysis tells a line from a plane.
+void LidarMapping::Analyse(Nearby* n) {
+  n->centroid.setZero();
+  for (int i = 0; i < n->count; ++i) n->centroid += n->points[i];
+  n->centroid /= n->count;
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (int i = 0; i < n->count; ++i) {
+    const Eigen::Vector3d d = n->points[i] - n->centroid;
+    cov += d * d.transpose();
+  }
+  // The closed-form 3 x 3 solver: a fraction of the iterative one's cost. It loses accuracy only
+  // for nearly equal eigenvalues, and the ones used here are told apart from the others (a
+  // plane's smallest, a line's largest); the seeds and gates moved no more than other rounding
+  // changes move them.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+  eig.computeDirect(cov / n->count);
+  n->eigenvalues = eig.eigenvalues();
+  n->eigenvectors = eig.eigenvectors();
 }
 
 // The point's k nearest map neighbours within the distance bound, analysed, if there are at
@@ -68,23 +91,7 @@ std::optional<LidarMapping::Nearby> LidarMapping::NeighboursOf(const LocalMap& m
   if (n.count < min_count) {
     return std::nullopt;
   }
-  // The covariance of the neighbours: its eigen-analysis tells a line from a plane.
-  n.centroid.setZero();
-  for (int i = 0; i < n.count; ++i) n.centroid += n.points[i];
-  n.centroid /= n.count;
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (int i = 0; i < n.count; ++i) {
-    const Eigen::Vector3d d = n.points[i] - n.centroid;
-    cov += d * d.transpose();
-  }
-  // The closed-form 3 x 3 solver: a fraction of the iterative one's cost. It loses accuracy only
-  // for nearly equal eigenvalues, and the ones used here are told apart from the others (a
-  // plane's smallest, a line's largest); the seeds and gates moved no more than other rounding
-  // changes move them.
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-  eig.computeDirect(cov / n.count);
-  n.eigenvalues = eig.eigenvalues();
-  n.eigenvectors = eig.eigenvectors();
+  Analyse(&n);
   return n;
 }
 
@@ -96,7 +103,29 @@ bool LidarMapping::LineAt(const LocalMap& map, const Eigen::Vector3d& p, Corresp
   c->kind = Correspondence::Kind::kLine;
   c->anchor = h->centroid;
   c->axis = h->eigenvectors.col(2);
+  if (config_.line_split_spread_m > 0.0 &&
+      h->eigenvalues[1] > config_.line_split_spread_m * config_.line_split_spread_m) {
+    TakeSideLine(*h, p, c);
+  }
   return true;
+}
+
+// The line through the neighbours on p's side of their common one, across its widest spread
+// (where two parallel edges lie apart): through their centroid, and along their own axis when
+// there are three or more (the common axis leans toward the other edge). Unchanged when fewer
+// than two are on that side.
+void LidarMapping::TakeSideLine(const Nearby& n, const Eigen::Vector3d& p, Correspondence* c) {
+  const Eigen::Vector3d across = n.eigenvectors.col(1);
+  const bool p_side = (p - n.centroid).dot(across) > 0.0;
+  Nearby side;
+  for (int i = 0; i < n.count; ++i) {
+    if (((n.points[i] - n.centroid).dot(across) > 0.0) == p_side)
+      side.points[side.count++] = n.points[i];
+  }
+  if (side.count < 2) return;
+  Analyse(&side);
+  c->anchor = side.centroid;
+  if (side.count >= 3) c->axis = side.eigenvectors.col(2);
 }
 
 bool LidarMapping::OnOneLine(const Nearby& n) const {

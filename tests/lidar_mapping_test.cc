@@ -249,3 +249,44 @@ TEST_CASE("a one-line map plane serves only features near its line", "[slam]") {
   AddLine(&ceiling, 0.6, 2.0, Flat);
   CHECK(PlaneAt(ceiling, Vector3d(0.35, 0.0, 1.99), MappingConfig()).found);
 }
+
+namespace {
+
+// The distance from p to the line the map gives an edge feature there; -1 if none.
+double LineDistance(const ProjectedSweep& map, const Vector3d& p, double split_spread_m) {
+  MappingConfig config;
+  config.line_split_spread_m = split_spread_m;
+  LidarMapping mapping(config);
+  mapping.Insert(map, Pose3::Identity());
+  Correspondence c;
+  if (!mapping.LineNear(p, &c)) return -1.0;
+  const Vector3d d = p - c.anchor;
+  return (d - d.dot(c.axis) * c.axis).norm();
+}
+
+}  // namespace
+
+TEST_CASE("two parallel map edges give a line on the feature's side, not between them", "[slam]") {
+  // A door frame's vertical edge and the alcove's 10 cm beside it, each crossed by scan lines
+  // 0.2 m apart (at the edge map's voxel centres, so the filter keeps every point). The five
+  // neighbours of a feature on the frame's edge, between two crossings: three of its own edge
+  // and two of the alcove's, whose common line lies 4 cm off the frame.
+  ProjectedSweep two_edges, one_edge;
+  for (int k = -5; k <= 5; ++k) {
+    const double z = 0.025 + 0.2 * k;
+    two_edges.edges.push_back(Vector3d(1.025, 0.025, z));
+    two_edges.edges.push_back(Vector3d(1.125, 0.025, z));
+    one_edge.edges.push_back(Vector3d(1.025, 0.025, z));
+  }
+  const Vector3d on_frame(1.025, 0.025, 0.125);
+  CHECK(LineDistance(two_edges, on_frame, 0.0) > 0.03);
+  CHECK(LineDistance(two_edges, on_frame, 0.02) < 0.003);
+  // The same on the alcove's edge: its own side.
+  CHECK(LineDistance(two_edges, Vector3d(1.125, 0.025, 0.125), 0.02) < 0.003);
+  // One edge alone is one line either way.
+  CHECK(LineDistance(one_edge, on_frame, 0.0) < 1e-6);
+  CHECK(LineDistance(one_edge, on_frame, 0.02) < 1e-6);
+  MappingConfig bad;
+  bad.line_split_spread_m = -0.01;
+  CHECK_THROWS_WITH(LidarMapping(bad), Catch::Contains("line_split_spread_m"));
+}
