@@ -36,17 +36,14 @@ void CheckGate(const std::string& relative) {
   CHECK(run.out.find("gate: PASS") != std::string::npos);
 }
 
-// A gate flown with the SLAM regressed by `set`: it must fail its gate (exit code 4) by more
-// than the paper's 1 %, with metrics.json written.
-test::CliResult FlyRegressed(const std::string& relative, const std::string& set,
-                             const test::TempDir& dir) {
-  const test::CliResult run =
-      test::RunNodlab({"run", test::SourcePath(relative), "--out", dir.path(), "--set", set});
-  INFO(run.out << run.err);
-  CHECK(run.exit_code == 4);
-  const nlohmann::json m = nlohmann::json::parse(test::ReadFile(dir.File("metrics.json")));
-  CHECK(m["loop_closure_drift_pct"].get<double>() > 1.0);
-  return run;
+// A gate flown with the SLAM regressed by `set`: it must fail its gate (exit code 4), with
+// metrics.json written; its figures are returned.
+nlohmann::json FlyRegressed(const std::string& relative, const std::string& set,
+                            const test::TempDir& dir, test::CliResult* run) {
+  *run = test::RunNodlab({"run", test::SourcePath(relative), "--out", dir.path(), "--set", set});
+  INFO(run->out << run->err);
+  CHECK(run->exit_code == 4);
+  return nlohmann::json::parse(test::ReadFile(dir.File("metrics.json")));
 }
 
 }  // namespace
@@ -89,14 +86,24 @@ TEST_CASE("gate: the shortened indoor loop with a gyro 5 % off in scale meets it
 
 TEST_CASE("the gyro-scale gate fails when the scale is not learnt", "[gate]") {
   test::TempDir dir;
-  FlyRegressed("scenarios/gates/gyro_scale.yaml", "slam.heading_scale=false", dir);
+  test::CliResult run;
+  const nlohmann::json m =
+      FlyRegressed("scenarios/gates/gyro_scale.yaml", "slam.heading_scale=false", dir, &run);
+  // Learnt, this seed's ATE is 0.080 m; unlearnt 0.19 m, against a budget of 0.12.
+  const scenario::Scenario gate =
+      scenario::LoadScenario(test::SourcePath("scenarios/gates/gyro_scale.yaml"), {});
+  CHECK(m["ate_rmse_m"].get<double>() > 1.3 * gate.gate.max_ate_m);
+  CHECK(run.err.find("nodlab run: gate: ATE RMSE") != std::string::npos);
   const nlohmann::json slam = nlohmann::json::parse(test::ReadFile(dir.File("slam.json")));
   CHECK(slam["heading_scale_error"].get<double>() == 0.0);
 }
 
 TEST_CASE("gate: a regressed SLAM fails the room-turn gate with exit code 4", "[gate]") {
   test::TempDir dir;
-  const test::CliResult run = FlyRegressed("scenarios/gates/room_turn.yaml", "slam.imu=false", dir);
+  test::CliResult run;
+  const nlohmann::json m =
+      FlyRegressed("scenarios/gates/room_turn.yaml", "slam.imu=false", dir, &run);
+  CHECK(m["loop_closure_drift_pct"].get<double>() > 1.0);  // beyond the paper's 1 %
   CHECK(run.err.find("nodlab run: gate: loop-closure drift") != std::string::npos);
   // Everything was still written: the failure is in the scores, not the run.
   CHECK(!test::ReadFile(dir.File("report.html")).empty());
