@@ -14,6 +14,7 @@ add_library(nodlab_slam
   lidar_odometry.cc
   local_map.cc
   loam.cc
+  map_lookup.cc
   mapping_job.cc
   mapping_worker.cc
   registration.cc

@@ -21,5 +21,5 @@ mission:
     - [11.0, -5.85, 1.5]   # back east along the gallery, then north to the take-off point
 gate:
   max_drift_pct: 0.5         # half the paper's target; seeds 1-4 gave 0.02-0.03%
-  max_ate_m: 0.12            # seeds 1-4: 0.041-0.050 m (gyro scale drawn and learnt, the defaults)
+  max_ate_m: 0.12            # seeds 1-4: 0.043-0.051 m (the defaults)
   max_map_error_p95_m: 0.15  # seeds 1-4: 0.02-0.05 m

@@ -7,7 +7,9 @@
 # the motion's, 7.0 %, 2.73 m; with both (slam/README.md), 0.03 %, 0.085 m, map error p95
 # 0.052 m. Seeds 1-8 then gave 0.02-0.04 % and ATE 0.085-0.22 m. With a plane's faces told apart
 # as well (slam/README.md), this seed gives 0.03 %, 0.126 m, 0.060 m; with the gyro's scale drawn
-# and learnt (the defaults since), 0.03 %, 0.137 m, 0.061 m, and seeds 1-4 0.097-0.164 m.
+# and learnt, 0.03 %, 0.137 m, 0.061 m, and seeds 1-4 0.097-0.164 m; with the map's lines kept
+# to a feature's side of parallel edges (the defaults since), 0.03 %, 0.093 m, 0.054 m, and
+# seeds 1-4 0.093-0.176 m.
 world: ../../sim/worlds/museum_rotunda.xml
 environment: indoor
 seed: 3

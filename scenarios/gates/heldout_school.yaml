@@ -7,7 +7,8 @@
 # p95 0.52 m); with it, 0.01 %, 0.12 m, 0.11 m; with the de-skew also taking the learnt
 # accelerometer bias out, 0.01 %, 0.070 m, 0.073 m. Over seeds 1-24 the ring now gives 0.00-0.42 %
 # and ATE 0.06-0.29 m; the budgets are tight on purpose, so either change undone fails here. With
-# the gyro's scale drawn and learnt (the defaults since), this seed gives 0.01 %, 0.073 m, 0.084 m.
+# the gyro's scale drawn and learnt, this seed gives 0.01 %, 0.073 m, 0.084 m; with the map's
+# lines kept to a feature's side of parallel edges (the defaults since), 0.01 %, 0.073 m, 0.094 m.
 world: ../../sim/worlds/school_ring.xml
 environment: indoor
 seed: 2

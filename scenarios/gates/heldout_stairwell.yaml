@@ -5,8 +5,9 @@
 # seen from above from one seen from below (slam/README.md), the floor takes the ceiling for its
 # plane and the whole storey is mapped 0.3 m low: seeds 1-4 then gave ATE 0.21-0.22 m and map
 # error p95 0.28-0.29 m; telling the faces apart, 0.061-0.080 m and 0.044-0.083 m (seed 1:
-# 0.02 % / 0.080 m / 0.083 m). With the gyro's scale drawn and learnt (the defaults since), seeds
-# 1-4 give 0.060-0.083 m and 0.04-0.08 m.
+# 0.02 % / 0.080 m / 0.083 m). With the gyro's scale drawn and learnt, seeds 1-4 give
+# 0.060-0.083 m and 0.04-0.08 m; with the map's lines kept to a feature's side of parallel edges
+# (the defaults since), 0.061-0.080 m and 0.04-0.08 m.
 world: ../../sim/worlds/stairwell_two_storey.xml
 environment: indoor
 seed: 1

@@ -19,6 +19,6 @@ mission:
     - [8.0, -5.0, 1.5]     # out through door_room_s3_east
     - [-10.0, -5.0, 1.5]   # back west along corridor_south, then north to the take-off point
 gate:
-  max_drift_pct: 0.5         # half the paper's target; seeds 1-21 gave 0.01-0.06%
-  max_ate_m: 0.12            # seeds 1-21: 0.043-0.093 m (the paper's high-pass, earlier: 0.145-0.327)
-  max_map_error_p95_m: 0.2   # seeds 1-21: 0.02-0.09 m
+  max_drift_pct: 0.5         # half the paper's target; seeds 1-21 gave 0.01-0.07%
+  max_ate_m: 0.12            # seeds 1-21: 0.042-0.077 m (the paper's high-pass, earlier: 0.145-0.327)
+  max_map_error_p95_m: 0.2   # seeds 1-21: 0.02-0.08 m

@@ -18,6 +18,6 @@ mission:
     - [0.0, -8.0, 2.0]
     - [-5.0, -11.0, 2.0]
 gate:
-  max_drift_pct: 0.5         # a fifth of the 2.5% outdoor target; seeds 1-4 gave 0.02-0.07%
-  max_ate_m: 0.15            # seeds 1-4: 0.050-0.068 m
+  max_drift_pct: 0.5         # a fifth of the 2.5% outdoor target; seeds 1-4 gave 0.02-0.05%
+  max_ate_m: 0.15            # seeds 1-4: 0.051-0.068 m
   max_map_error_p95_m: 0.15  # seeds 1-4: 0.05-0.09 m

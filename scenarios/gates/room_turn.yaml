@@ -18,6 +18,6 @@ mission:
     - [-1.5, -1.5, 1.2]    # 90 degrees
     - [-1.5, 0.5, 1.2]     # 180 degree reversal, then ~108 degrees back toward the centre
 gate:
-  max_drift_pct: 0.5         # half the paper's target; seeds 1-4 gave 0.02-0.10%
+  max_drift_pct: 0.5         # half the paper's target; seeds 1-4 gave 0.02-0.13%
   max_ate_m: 0.1             # seeds 1-4: 0.042-0.045 m
   max_map_error_p95_m: 0.1   # seeds 1-4: 0.02-0.03 m
