@@ -119,15 +119,16 @@ int PrintMapAccuracy(const std::string& run_dir) {
   } catch (const scenario::ConfigError& e) {
     throw InputError(e.what());
   }
-  if (!fs::exists(fs::path(run_dir) / "map.pcd") && !fs::exists(fs::path(run_dir) / "map.bt")) {
-    throw InputError(run_dir + ": no map.pcd or map.bt to score");
-  }
   const auto start = std::chrono::steady_clock::now();
   MapAccuracy scores;
   try {
     scores = ScoreRunMaps(LoadScenarioWorld(s), run_dir);
   } catch (const std::runtime_error& e) {
     throw InputError(e.what());  // an unreadable map or world is bad input here
+  }
+  // ScoreRunMaps scores the maps there are; none at all is bad input here.
+  if (!scores.map_error && !scores.octomap) {
+    throw InputError(run_dir + ": no map.pcd or map.bt to score");
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

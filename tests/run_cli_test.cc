@@ -289,12 +289,17 @@ TEST_CASE("a crash stops the run with the time and the geom hit, keeping what wa
 
 TEST_CASE("a run stopped by SIGTERM says so and keeps complete files of what it recorded") {
   test::TempDir dir;
-  // At 0.3 m/s the default mission lasts about 400 s of sim time, many seconds of wall time, so
-  // the signal after 1.5 s falls mid-flight.
+  // At 0.3 m/s the default mission lasts about 400 s of sim time, many seconds of wall time.
+  // The signal is sent once the flight is under way (ground_truth.tum past 100 kB, some 6 s of
+  // sim time), not after a fixed wall time, which a loaded machine may spend loading the world.
+  const std::string gt = dir.File("out/ground_truth.tum");
   const std::string command =
-      "timeout --preserve-status -s TERM 1.5 '" + std::string(NODLAB_BINARY) + "' run '" +
+      "bash -c \"'" + std::string(NODLAB_BINARY) + "' run '" +
       test::SourcePath("scenarios/indoor_loop.yaml") + "' --speed 0.3 --out '" + dir.File("out") +
-      "' >'" + dir.File("stdout") + "' 2>'" + dir.File("stderr") + "' </dev/null";
+      "' >'" + dir.File("stdout") + "' 2>'" + dir.File("stderr") +
+      "' </dev/null & pid=\\$!; for i in \\$(seq 600); do [ \\$(stat -c%s '" + gt +
+      "' 2>/dev/null || echo 0) -gt 100000 ] && break; sleep 0.1; done; kill -TERM \\$pid; wait "
+      "\\$pid; exit \\$?\"";
   const int status = std::system(command.c_str());
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 128 + SIGTERM);
