@@ -20,9 +20,11 @@ PreparedRun PrepareRun(const std::string& scenario_path,
   try {
     run.simulation = std::make_unique<sim::Simulation>(*run.world, s.flight);
   } catch (const sim::RouteError& e) {
-    const std::string key = e.waypoint_index() < 0
-                                ? std::string("mission.takeoff_xy_m")
-                                : "mission.waypoints_m[" + std::to_string(e.waypoint_index()) + "]";
+    const int index = e.waypoint_index();
+    const std::string key = index == sim::RouteError::kTakeoffHeight ? "mission.takeoff_height_m"
+                            : index == sim::RouteError::kTakeoffSpot
+                                ? "mission.takeoff_xy_m"
+                                : "mission.waypoints_m[" + std::to_string(index) + "]";
     throw InputError(scenario::OriginOf(s, key) + ": " + key + ": " + e.what());
   } catch (const sim::SimError& e) {
     throw InputError(scenario::OriginOf(s, "vehicle") + ": vehicle: " + e.what());

@@ -56,7 +56,7 @@ LandingSpot FindLandingSpot(const mjModel* m, const mjData* d, const Eigen::Vect
   if (hit.geom_id < 0) {
     std::ostringstream out;
     out << "no surface under the take-off spot (" << xy_m.x() << ", " << xy_m.y() << ")";
-    throw RouteError(out.str(), -1);
+    throw RouteError(out.str(), RouteError::kTakeoffSpot);
   }
   LandingSpot spot;
   spot.geom_id = hit.geom_id;
@@ -66,7 +66,7 @@ LandingSpot FindLandingSpot(const mjModel* m, const mjData* d, const Eigen::Vect
 }
 
 void CheckRoute(const mjModel* m, const mjData* d, const std::vector<Eigen::Vector3d>& route_m,
-                const VehicleEnvelope& envelope) {
+                const LandingSpot& spot, const VehicleEnvelope& envelope) {
   const int waypoint_count = static_cast<int>(route_m.size()) - 4;
   for (size_t leg = 0; leg + 1 < route_m.size(); ++leg) {
     const Eigen::Vector3d delta = route_m[leg + 1] - route_m[leg];
@@ -76,8 +76,18 @@ void CheckRoute(const mjModel* m, const mjData* d, const std::vector<Eigen::Vect
     for (const Eigen::Vector3d& offset : OutlineOffsets(dir, envelope)) {
       const Hit hit = CastRay(m, d, route_m[leg] + offset, dir);
       if (hit.geom_id < 0 || hit.distance_m > length) continue;
+      // The spot is the first surface below the climb's top, so a climb above the ceiling finds
+      // the roof, and the first leg then runs back down through it.
+      if (leg == 1 && hit.geom_id == spot.geom_id) {
+        std::ostringstream out;
+        out << "the climb ends " << route_m[1].z() - spot.z_m << " m above '"
+            << GeomName(m, spot.geom_id) << "' (top at z = " << spot.z_m
+            << " m), the first surface under it, and the leg to the first waypoint runs back "
+               "through it";
+        throw RouteError(out.str(), RouteError::kTakeoffHeight);
+      }
       // Legs 1..n lead to waypoint leg-1; the return leg comes from the last waypoint.
-      int waypoint = -1;
+      int waypoint = RouteError::kTakeoffSpot;
       if (leg >= 1 && static_cast<int>(leg) <= waypoint_count) waypoint = static_cast<int>(leg) - 1;
       if (static_cast<int>(leg) == waypoint_count + 1) waypoint = waypoint_count - 1;
       throw RouteError("the leg from " + Format(route_m[leg]) + " to " + Format(route_m[leg + 1]) +

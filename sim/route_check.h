@@ -17,8 +17,9 @@ namespace nodlab::sim {
 
 class RouteError : public SimError {
  public:
-  // waypoint_index: the mission waypoint the obstructed leg leads to or from (-1: the take-off
-  // spot itself).
+  // waypoint_index: the mission waypoint the obstructed leg leads to or from, or one of these.
+  static constexpr int kTakeoffSpot = -1;    // no surface under the take-off point
+  static constexpr int kTakeoffHeight = -2;  // the climb ends above the surface taken off from
   RouteError(const std::string& what, int waypoint_index)
       : SimError(what), waypoint_index_(waypoint_index) {}
   int waypoint_index() const { return waypoint_index_; }
@@ -38,8 +39,9 @@ struct VehicleEnvelope {
 LandingSpot FindLandingSpot(const mjModel* m, const mjData* d, const Eigen::Vector2d& xy_m,
                             double probe_height_m);
 
-// route_m: rest position, climb top, waypoints..., climb top, rest position. Throws RouteError.
+// route_m: rest position, climb top, waypoints..., climb top, rest position; spot: where it takes
+// off. Throws RouteError.
 void CheckRoute(const mjModel* m, const mjData* d, const std::vector<Eigen::Vector3d>& route_m,
-                const VehicleEnvelope& envelope);
+                const LandingSpot& spot, const VehicleEnvelope& envelope);
 
 }  // namespace nodlab::sim

@@ -50,7 +50,7 @@ Simulation::Simulation(const WorldModel& world, const FlightSetup& setup)
   const Eigen::Vector3d rest(mission.takeoff_xy_m.x(), mission.takeoff_xy_m.y(),
                              spot_.z_m + vehicle_.rest_height_m + kRestClearance_m);
   trajectory_ = std::make_unique<Trajectory>(mission, rest, spot_.z_m, mission.takeoff_yaw_rad);
-  CheckRoute(model_.get(), d, trajectory_->route_m(), setup.envelope);
+  CheckRoute(model_.get(), d, trajectory_->route_m(), spot_, setup.envelope);
 
   const Eigen::Quaterniond q = YawQuaternion(mission.takeoff_yaw_rad);
   root[0] = rest.x();

@@ -210,6 +210,10 @@ TEST_CASE("bad input gets one line naming file, key and line, exit code 2, nothi
       {"world: room.xml\nmission:\n  takeoff_xy_m: [9, 9]\n",
        {},
        s + ":3: mission.takeoff_xy_m: no surface under the take-off spot"},
+      // The spot is then found on the roof, and the first leg would fly down through it.
+      {"world: room.xml\nmission:\n  takeoff_height_m: 9\n  waypoints_m:\n    - [1, 1, 1.5]\n",
+       {},
+       s + ":3: mission.takeoff_height_m: the climb ends 9"},
       {"world: room.xml\n",
        {"--set", "mission.speed_mps=[1]"},
        "--set: mission.speed_mps: expected a number"},
