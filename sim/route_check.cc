@@ -77,8 +77,10 @@ void CheckRoute(const mjModel* m, const mjData* d, const std::vector<Eigen::Vect
       const Hit hit = CastRay(m, d, route_m[leg] + offset, dir);
       if (hit.geom_id < 0 || hit.distance_m > length) continue;
       // The spot is the first surface below the climb's top, so a climb above the ceiling finds
-      // the roof, and the first leg then runs back down through it.
-      if (leg == 1 && hit.geom_id == spot.geom_id) {
+      // the roof, and the first leg then runs back down through it to a waypoint that has a
+      // floor under it (one with none is below the floor itself: the waypoint is wrong).
+      const bool through_spot = leg == 1 && hit.geom_id == spot.geom_id;
+      if (through_spot && CastRay(m, d, route_m[2], -Eigen::Vector3d::UnitZ()).geom_id >= 0) {
         std::ostringstream out;
         out << "the climb ends " << route_m[1].z() - spot.z_m << " m above '"
             << GeomName(m, spot.geom_id) << "' (top at z = " << spot.z_m

@@ -214,6 +214,10 @@ TEST_CASE("bad input gets one line naming file, key and line, exit code 2, nothi
       {"world: room.xml\nmission:\n  takeoff_height_m: 9\n  waypoints_m:\n    - [1, 1, 1.5]\n",
        {},
        s + ":3: mission.takeoff_height_m: the climb ends 9"},
+      // Below the floor, with nothing under it, the waypoint itself is wrong.
+      {"world: room.xml\nmission:\n  waypoints_m:\n    - [1, 1, -1]\n",
+       {},
+       s + ":4: mission.waypoints_m[0]: the leg from"},
       {"world: room.xml\n",
        {"--set", "mission.speed_mps=[1]"},
        "--set: mission.speed_mps: expected a number"},
