@@ -176,8 +176,9 @@ int RunScenario(const RunOptions& options) {
     if (slam) slam->Observe(sim);
     progress.Update(sim.time_s());
   }
-  // Read once, here: a signal while the files are written lets them finish.
-  const int interrupted_by = interrupt.received();
+  // Read once, here: a signal while the files are written lets them finish. One that came on
+  // the step the flight ended found nothing left to stop: the flight stands as it ended.
+  const int interrupted_by = sim.running() ? interrupt.received() : 0;
   progress.Finish();
   ground_truth.Close();
   if (slam) slam->Finish(out.string());
