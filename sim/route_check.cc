@@ -80,7 +80,7 @@ void CheckRoute(const mjModel* m, const mjData* d, const std::vector<Eigen::Vect
       // the roof, and the first leg then runs back down through it to a waypoint that has a
       // floor under it (one with none is below the floor itself: the waypoint is wrong).
       const bool through_spot = leg == 1 && hit.geom_id == spot.geom_id;
-      if (through_spot && CastRay(m, d, route_m[2], -Eigen::Vector3d::UnitZ()).geom_id >= 0) {
+      if (through_spot && CastRay(m, d, route_m[leg + 1], -Eigen::Vector3d::UnitZ()).geom_id >= 0) {
         std::ostringstream out;
         out << "the climb ends " << route_m[1].z() - spot.z_m << " m above '"
             << GeomName(m, spot.geom_id) << "' (top at z = " << spot.z_m
