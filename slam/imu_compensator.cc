@@ -50,12 +50,12 @@ Pose3 ImuSweep::DeviationAt(double t_s) const {
 
 namespace {
 
-// One step of dt of a quantity that varies linearly from `before` to `now`: its integral into
-// `once` and its double integral into `twice`, exactly.
+// One step of dt of a quantity held at `value`: its integral into `once` and its double
+// integral into `twice`, exactly.
 template <typename Value>
-void IntegrateTwice(const Value& before, const Value& now, double dt, Value* twice, Value* once) {
-  *twice += *once * dt + (before / 3.0 + now / 6.0) * dt * dt;
-  *once += 0.5 * (before + now) * dt;
+void IntegrateTwice(const Value& value, double dt, Value* twice, Value* once) {
+  *twice += *once * dt + 0.5 * value * dt * dt;
+  *once += value * dt;
 }
 
 }  // namespace
@@ -66,9 +66,15 @@ ImuCompensator::ImuCompensator(const ImuCompensatorConfig& config)
 void ImuCompensator::Add(const sensors::ImuSample& sample) {
   const double t = sample.t_s + config_.time_offset_s;
   if (!samples_.empty() && t <= samples_.back().t_s) return;
+  // The acceleration is the mean over the interval since the previous sample: turned to the
+  // world by the attitude at that interval's middle.
+  const Eigen::Quaterniond q_mid =
+      samples_.empty() ? sample.q_world_body
+                       : samples_.back().q_world_body.slerp(0.5, sample.q_world_body);
   const Eigen::Vector3d linear_world =
-      sample.q_world_body * sample.accel_mps2 + Eigen::Vector3d(0, 0, -config_.gravity_mps2);
-  samples_.push_back({t, sample.q_world_body, filter_.Filter(linear_world), sample.accel_mps2});
+      q_mid * sample.accel_mps2 + Eigen::Vector3d(0, 0, -config_.gravity_mps2);
+  samples_.push_back(
+      {t, sample.q_world_body, filter_.Filter(linear_world), sample.accel_mps2, q_mid});
 }
 
 bool ImuSpanCovers(double first_s, double last_s, size_t count, double hold_before_first_s,
@@ -81,19 +87,29 @@ bool ImuCompensator::Covers(double t_s) const {
                                             samples_.size(), config_.hold_before_first_s, t_s);
 }
 
-ImuCompensator::Sample ImuCompensator::At(double t_s) const {
+const ImuCompensator::Sample& ImuCompensator::Holding(double t_s) const {
+  const auto holder = std::lower_bound(samples_.begin(), samples_.end(), t_s,
+                                       [](const Sample& s, double t) { return s.t_s < t; });
+  return holder == samples_.end() ? samples_.back() : *holder;
+}
+
+Eigen::Quaterniond ImuCompensator::AttitudeAt(double t_s) const {
   const auto after = std::lower_bound(samples_.begin(), samples_.end(), t_s,
                                       [](const Sample& s, double t) { return s.t_s < t; });
-  if (after == samples_.begin()) return *after;
+  if (after == samples_.begin()) return after->q_world_body;
   const Sample& a = *(after - 1);
   const double w = (t_s - a.t_s) / (after->t_s - a.t_s);
-  return {t_s, a.q_world_body.slerp(w, after->q_world_body),
-          a.accel_mps2 + w * (after->accel_mps2 - a.accel_mps2),
-          a.raw_accel_mps2 + w * (after->raw_accel_mps2 - a.raw_accel_mps2)};
+  return a.q_world_body.slerp(w, after->q_world_body);
 }
 
 // Integrates from t0 with zero velocity (it cancels out of the deviation): attitude from the
-// autopilot's estimate, position twice from the acceleration in the body-at-t0 frame.
+// autopilot's estimate, position twice from the acceleration in the body-at-t0 frame. A sample's
+// acceleration is the mean over the interval that ends at its stamp, so each piece between
+// stamps is integrated with its own sample's value held: the velocity is then exact.
+// Interpolating the samples linearly between stamps instead (a trapezoid on interval means)
+// carried half of the first sample into every later velocity: the simulated take-off's first
+// 6.7 ms are near free fall, and the velocity 0.5 s later came out 0.03 m/s short, which the
+// first mapping turned into 4 mrad of pitch (slam/README.md).
 ImuSweep ImuCompensator::Sweep(double t0_s, double t1_s,
                                const Eigen::Vector3d& body_bias_mps2) const {
   assert(Covers(t0_s) && Covers(t1_s));
@@ -103,34 +119,28 @@ ImuSweep ImuCompensator::Sweep(double t0_s, double t1_s,
     if (s.t_s > t0_s && s.t_s < t1_s) times.push_back(s.t_s);
   }
   times.push_back(t1_s);
-  const Sample first = At(t0_s);
-  const Eigen::Quaterniond q0_inv = first.q_world_body.conjugate();
+  const Eigen::Quaterniond q0_inv = AttitudeAt(t0_s).conjugate();
   const Eigen::Vector3d g0 = q0_inv * Eigen::Vector3d(0, 0, -config_.gravity_mps2);
   std::vector<Pose3> motion;
   Eigen::Vector3d v = Eigen::Vector3d::Zero(), p = Eigen::Vector3d::Zero();
-  Eigen::Vector3d a_prev = Eigen::Vector3d::Zero();
   Eigen::Vector3d raw_v = Eigen::Vector3d::Zero(), raw_p = Eigen::Vector3d::Zero();
-  Eigen::Vector3d raw_prev = Eigen::Vector3d::Zero();
   // The same integrals of the rotation alone: how a body-frame bias moves raw_p and raw_v.
   Eigen::Matrix3d B = Eigen::Matrix3d::Zero(), C = Eigen::Matrix3d::Zero();
-  Eigen::Matrix3d R_prev = Eigen::Matrix3d::Identity();
   for (size_t k = 0; k < times.size(); ++k) {
-    const Sample s = At(times[k]);
-    const Eigen::Quaterniond q_rel = q0_inv * s.q_world_body;
-    // A bias left in would bow the sweep by b T^2 / 8 (1.1 cm at 0.09 m/s^2 over 1 s) and turn
-    // each registration a little toward the side it pushes.
-    const Eigen::Vector3d a = q0_inv * s.accel_mps2 - q_rel * body_bias_mps2;
-    const Eigen::Vector3d raw = q_rel * s.raw_accel_mps2 + g0;
-    const Eigen::Matrix3d R = q_rel.toRotationMatrix();
     if (k > 0) {
       const double dt = times[k] - times[k - 1];
-      IntegrateTwice(a_prev, a, dt, &p, &v);
-      IntegrateTwice(raw_prev, raw, dt, &raw_p, &raw_v);
-      IntegrateTwice(R_prev, R, dt, &B, &C);
+      const Sample& held = Holding(times[k]);
+      // Turned by the attitude at its interval's middle, as Add turned it to the world.
+      const Eigen::Matrix3d R_held = (q0_inv * held.q_mid_world_body).toRotationMatrix();
+      // A bias left in would bow the sweep by b T^2 / 8 (1.1 cm at 0.09 m/s^2 over 1 s) and
+      // turn each registration a little toward the side it pushes.
+      const Eigen::Vector3d a = q0_inv * held.accel_mps2 - R_held * body_bias_mps2;
+      const Eigen::Vector3d raw = R_held * held.raw_accel_mps2 + g0;
+      IntegrateTwice(a, dt, &p, &v);
+      IntegrateTwice(raw, dt, &raw_p, &raw_v);
+      IntegrateTwice(R_held, dt, &B, &C);
     }
-    a_prev = a;
-    raw_prev = raw;
-    R_prev = R;
+    const Eigen::Matrix3d R = (q0_inv * AttitudeAt(times[k])).toRotationMatrix();
     Pose3 T = Pose3::Identity();
     if (config_.orientation) T.linear() = R;
     if (config_.acceleration) T.translation() = p;

@@ -114,8 +114,13 @@ class ImuCompensator {
     Eigen::Quaterniond q_world_body;
     Eigen::Vector3d accel_mps2;  // filtered linear acceleration, world frame, gravity removed
     Eigen::Vector3d raw_accel_mps2;
+    Eigen::Quaterniond q_mid_world_body;  // the attitude halfway through the sample's interval
   };
-  Sample At(double t_s) const;
+  // The autopilot's attitude at t_s, slerped between the samples' stamps.
+  Eigen::Quaterniond AttitudeAt(double t_s) const;
+  // The sample whose interval (from the stamp before it to its own) holds t_s: the first stamped
+  // at or after it, or the last.
+  const Sample& Holding(double t_s) const;
 
   ImuCompensatorConfig config_;
   AccelFilter filter_;

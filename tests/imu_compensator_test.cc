@@ -3,6 +3,7 @@
 // removed through the attitude before any filter, and each part switches off.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "slam/imu_compensator.h"
@@ -16,18 +17,38 @@ namespace {
 // The de-skew's bias estimate where a case is not about it.
 const Vector3d kNoBias = Vector3d::Zero();
 
+const double kImuStep_s = 1.0 / 150.0;
+
+// The mean of f over [t0, t1], as an IMU sample reports its interval (sensors/sensor_types.h),
+// by five-point Gauss-Legendre: exact to rounding for these smooth motions.
+template <typename Function>
+Vector3d MeanOver(const Function& f, double t0, double t1) {
+  const double x[3] = {0.0, 0.5384693101056831, 0.9061798459386640};
+  const double w[3] = {0.5688888888888889, 0.4786286704993665, 0.2369268850561891};
+  const double mid = 0.5 * (t0 + t1), half = 0.5 * (t1 - t0);
+  Vector3d sum = w[0] * f(mid);
+  for (int i = 1; i < 3; ++i) sum += w[i] * (f(mid - half * x[i]) + f(mid + half * x[i]));
+  return 0.5 * sum;
+}
+
 // A body yawing at `rate` and accelerating along world x at `accel`, sampled at 150 Hz: the
-// IMU's attitude and specific force (gravity included).
-// `bias` is added to every specific force, in the body frame, as an accelerometer's would be.
+// IMU's attitude at each stamp and its specific force (gravity included) averaged over the
+// interval that ends there. `bias` is added to every specific force, in the body frame, as an
+// accelerometer's would be.
 slam::ImuCompensator Feed(const slam::ImuCompensatorConfig& config, double rate, double accel,
                           double duration_s, const Vector3d& bias = Vector3d::Zero()) {
+  const auto attitude = [rate](double t) {
+    return Eigen::Quaterniond(Eigen::AngleAxisd(rate * t, Vector3d::UnitZ()));
+  };
+  const auto specific_force = [&](double t) {
+    return Vector3d(attitude(t).conjugate() * Vector3d(accel, 0, 9.81) + bias);
+  };
   slam::ImuCompensator c(config);
   for (int k = 0; k <= static_cast<int>(duration_s * 150); ++k) {
-    const double t = k / 150.0;
     sensors::ImuSample s;
-    s.t_s = t;
-    s.q_world_body = Eigen::AngleAxisd(rate * t, Vector3d::UnitZ());
-    s.accel_mps2 = s.q_world_body.conjugate() * Vector3d(accel, 0, 9.81) + bias;
+    s.t_s = k * kImuStep_s;
+    s.q_world_body = attitude(s.t_s);
+    s.accel_mps2 = MeanOver(specific_force, s.t_s - kImuStep_s, s.t_s);
     s.gyro_radps = Vector3d(0, 0, rate);
     c.Add(s);
   }
@@ -71,6 +92,32 @@ TEST_CASE("a constant acceleration deviates by the parabola's sag", "[slam]") {
   CHECK(std::abs(sweep.displacement_m.z()) < 1e-9);
 }
 
+TEST_CASE("a step in acceleration, fed as interval means, gives the exact velocity", "[slam]") {
+  // At rest until t_step, then 2 m/s^2 along x: the sample whose interval holds the step reads
+  // only the part after it. Each piece between stamps held at its own sample's mean, the
+  // velocity is exact. Interpolating the means linearly between stamps (a trapezoid) was off by
+  // half an interval times the last sample less the first, 6.7 mm/s here, for good: that is how
+  // the simulated take-off's near-free-fall first sample pitched the first map.
+  const double a = 2.0, t_step = 0.5031, t0 = 0.2, t1 = 1.2071;
+  slam::ImuCompensator c(Unfiltered());
+  for (int k = 0; k <= 300; ++k) {
+    sensors::ImuSample s;
+    s.t_s = k * kImuStep_s;
+    const double after_step_s = std::clamp(s.t_s - t_step, 0.0, kImuStep_s);
+    s.accel_mps2 = Vector3d(a * after_step_s / kImuStep_s, 0, 9.81);
+    c.Add(s);
+  }
+  const slam::ImuSweep sweep = c.Sweep(t0, t1, kNoBias);
+  CHECK(sweep.velocity_change_mps.x() == Approx(a * (t1 - t_step)).margin(1e-12));
+  // The position is exact too, but for the step's own interval, over which the mean spreads the
+  // step: with f of it after the step, that adds a h^2 f (1 - f) / 2 for good.
+  const double f = (std::ceil(t_step / kImuStep_s) * kImuStep_s - t_step) / kImuStep_s;
+  const double spread_m = 0.5 * a * kImuStep_s * kImuStep_s * f * (1.0 - f);
+  CHECK(sweep.displacement_m.x() ==
+        Approx(0.5 * a * (t1 - t_step) * (t1 - t_step) + spread_m).margin(1e-12));
+  CHECK(sweep.displacement_m.tail<2>().norm() < 1e-12);
+}
+
 TEST_CASE("no gravity is left through the high-pass, and each part switches off", "[slam]") {
   slam::ImuCompensatorConfig config;
   config.filter.kind = slam::AccelFilterKind::kHighPass;
@@ -98,12 +145,18 @@ TEST_CASE("a rocking body that does not move gets no translation from any filter
     config.filter.kind = kind;
     slam::ImuCompensator c(config);
     const double amplitude_rad = 10.0 * M_PI / 180.0, w = 2.0 * M_PI * 0.5;
+    const auto attitude = [&](double t) {
+      return Eigen::Quaterniond(
+          Eigen::AngleAxisd(amplitude_rad * std::sin(w * t), Vector3d::UnitX()));
+    };
+    const auto specific_force = [&](double t) {
+      return Vector3d(attitude(t).conjugate() * Vector3d(0, 0, 9.81));
+    };
     for (int k = 0; k <= 20 * 150; ++k) {
       sensors::ImuSample s;
-      s.t_s = k / 150.0;
-      const double roll = amplitude_rad * std::sin(w * s.t_s);
-      s.q_world_body = Eigen::AngleAxisd(roll, Vector3d::UnitX());
-      s.accel_mps2 = s.q_world_body.conjugate() * Vector3d(0, 0, 9.81);
+      s.t_s = k * kImuStep_s;
+      s.q_world_body = attitude(s.t_s);
+      s.accel_mps2 = MeanOver(specific_force, s.t_s - kImuStep_s, s.t_s);
       s.gyro_radps = Vector3d(amplitude_rad * w * std::cos(w * s.t_s), 0, 0);
       c.Add(s);
     }
@@ -123,16 +176,19 @@ TEST_CASE("a rocking body that does not move gets no translation from any filter
 TEST_CASE("the interpolated deviation matches the deviation at each instant", "[slam]") {
   slam::ImuCompensator c(Unfiltered());
   Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
-  for (int k = 0; k <= 3 * 600; ++k) {  // attitude integrated at 600 Hz, sampled at 150 Hz
+  Vector3d force_sum = Vector3d::Zero();  // over the sample's interval, by its four sub-steps
+  for (int k = 0; k <= 3 * 600; ++k) {    // attitude integrated at 600 Hz, sampled at 150 Hz
     const double t = k / 600.0;
     const Vector3d rate(0.0, 0.3 * std::cos(3.0 * t), 1.0 + 0.5 * std::sin(4.0 * M_PI * t));
+    force_sum += q.conjugate() * Vector3d(2.0 * std::sin(5.0 * t), 1.0, 9.81);
     if (k % 4 == 0) {
       sensors::ImuSample s;
       s.t_s = t;
       s.q_world_body = q;
-      s.accel_mps2 = q.conjugate() * Vector3d(2.0 * std::sin(5.0 * t), 1.0, 9.81);
+      s.accel_mps2 = force_sum / (k == 0 ? 1.0 : 4.0);
       s.gyro_radps = rate;
       c.Add(s);
+      force_sum.setZero();
     }
     q = (q * Eigen::Quaterniond(Eigen::AngleAxisd(rate.norm() / 600.0, rate.normalized())))
             .normalized();
