@@ -63,13 +63,10 @@ struct MappingConfig {
   bool plane_faces = true;
   double face_min_cos = 0.3;
   // When even those lie on one line, its plane is kept only for a feature this close to the line
-  // [m]; 0: never. The normal is free to turn about the line: the fit takes the direction the
-  // range noise happens to be smallest in. On a wall crossed by one scan line of a sparse map
-  // (the first sweeps) the noise lies along the beam, so the fit stood the plane across the
-  // wall: features farther out were pulled along it (at 0.3, the reach this once had), and
-  // features on the line itself matched a floor there, which pitched the first mapping by
-  // about 3 mrad on average (slam/README.md, "The climb").
-  double plane_line_reach_m = 0.0;
+  // [m]: the normal is free to turn about the line, so the residual's error grows with the
+  // feature's distance from it. Farther out, on a wall crossed by one scan line of a sparse map
+  // (the first sweeps), such planes stood across the wall and pulled the registration along it.
+  double plane_line_reach_m = 0.3;
   // The sweep's own features are thinned to one per voxel of these sizes before matching (LOAM
   // downsizes the current cloud too) [m].
   double sweep_edge_voxel_m = 0.1;

@@ -103,15 +103,15 @@ bool LidarMapping::PlaneAt(const LocalMap& map, const Eigen::Vector3d& p,
   const int k = config_.neighbours;
   std::optional<Nearby> h = NeighboursOf(map, p, k, k);
   if (!h) return false;
-  // Five points on one scan line fix the plane's normal only up to a turn about the line, where
-  // the range noise sets it. When more neighbours reach the scan lines beside it, the plane is
-  // theirs; a single line alone is no plane (MappingConfig::plane_line_reach_m).
+  // Five points on one scan line fix the plane's normal only up to a turn about the line. When
+  // more neighbours reach the scan lines beside it, the plane is theirs; a true single line (a
+  // narrow strip of surface) keeps its five-point plane: refused outright, such planes cost
+  // gates/indoor_short its ATE budget.
   if (OnOneLine(*h)) {
     std::optional<Nearby> wide = NeighboursOf(map, p, config_.plane_wide_neighbours, k + 1);
     if (wide && !OnOneLine(*wide)) {
       h = wide;
     } else {
-      if (config_.plane_line_reach_m <= 0.0) return false;
       const Eigen::Vector3d offset = p - h->centroid;
       const Eigen::Vector3d along = h->eigenvectors.col(2);
       if ((offset - offset.dot(along) * along).norm() > config_.plane_line_reach_m) return false;
