@@ -87,12 +87,6 @@ bool ImuCompensator::Covers(double t_s) const {
                                             samples_.size(), config_.hold_before_first_s, t_s);
 }
 
-const ImuCompensator::Sample& ImuCompensator::Holding(double t_s) const {
-  const auto holder = std::lower_bound(samples_.begin(), samples_.end(), t_s,
-                                       [](const Sample& s, double t) { return s.t_s < t; });
-  return holder == samples_.end() ? samples_.back() : *holder;
-}
-
 Eigen::Quaterniond ImuCompensator::AttitudeAt(double t_s) const {
   const auto after = std::lower_bound(samples_.begin(), samples_.end(), t_s,
                                       [](const Sample& s, double t) { return s.t_s < t; });
@@ -114,9 +108,15 @@ ImuSweep ImuCompensator::Sweep(double t0_s, double t1_s,
                                const Eigen::Vector3d& body_bias_mps2) const {
   assert(Covers(t0_s) && Covers(t1_s));
   if (!config_.orientation && !config_.acceleration) return ImuSweep();
+  // The pieces between t0, the stamps inside the sweep and t1; held[k - 1] is the sample whose
+  // interval holds the piece that ends at times[k] (Covers(t1) makes one stamped at or after t1).
   std::vector<double> times{t0_s};
+  std::vector<const Sample*> held;
   for (const Sample& s : samples_) {
-    if (s.t_s > t0_s && s.t_s < t1_s) times.push_back(s.t_s);
+    if (s.t_s <= t0_s) continue;
+    held.push_back(&s);
+    if (s.t_s >= t1_s) break;
+    times.push_back(s.t_s);
   }
   times.push_back(t1_s);
   const Eigen::Quaterniond q0_inv = AttitudeAt(t0_s).conjugate();
@@ -129,13 +129,13 @@ ImuSweep ImuCompensator::Sweep(double t0_s, double t1_s,
   for (size_t k = 0; k < times.size(); ++k) {
     if (k > 0) {
       const double dt = times[k] - times[k - 1];
-      const Sample& held = Holding(times[k]);
+      const Sample& piece = *held[k - 1];
       // Turned by the attitude at its interval's middle, as Add turned it to the world.
-      const Eigen::Matrix3d R_held = (q0_inv * held.q_mid_world_body).toRotationMatrix();
+      const Eigen::Matrix3d R_held = (q0_inv * piece.q_mid_world_body).toRotationMatrix();
       // A bias left in would bow the sweep by b T^2 / 8 (1.1 cm at 0.09 m/s^2 over 1 s) and
       // turn each registration a little toward the side it pushes.
-      const Eigen::Vector3d a = q0_inv * held.accel_mps2 - R_held * body_bias_mps2;
-      const Eigen::Vector3d raw = R_held * held.raw_accel_mps2 + g0;
+      const Eigen::Vector3d a = q0_inv * piece.accel_mps2 - R_held * body_bias_mps2;
+      const Eigen::Vector3d raw = R_held * piece.raw_accel_mps2 + g0;
       IntegrateTwice(a, dt, &p, &v);
       IntegrateTwice(raw, dt, &raw_p, &raw_v);
       IntegrateTwice(R_held, dt, &B, &C);

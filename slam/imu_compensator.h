@@ -118,9 +118,6 @@ class ImuCompensator {
   };
   // The autopilot's attitude at t_s, slerped between the samples' stamps.
   Eigen::Quaterniond AttitudeAt(double t_s) const;
-  // The sample whose interval (from the stamp before it to its own) holds t_s: the first stamped
-  // at or after it, or the last.
-  const Sample& Holding(double t_s) const;
 
   ImuCompensatorConfig config_;
   AccelFilter filter_;
