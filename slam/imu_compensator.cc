@@ -140,7 +140,10 @@ ImuSweep ImuCompensator::Sweep(double t0_s, double t1_s,
       IntegrateTwice(raw, dt, &raw_p, &raw_v);
       IntegrateTwice(R_held, dt, &B, &C);
     }
-    const Eigen::Matrix3d R = (q0_inv * AttitudeAt(times[k])).toRotationMatrix();
+    // Inside the sweep each time is a held sample's own stamp: no search for its attitude.
+    const bool inside = k > 0 && k + 1 < times.size();
+    const Eigen::Quaterniond q = inside ? held[k - 1]->q_world_body : AttitudeAt(times[k]);
+    const Eigen::Matrix3d R = (q0_inv * q).toRotationMatrix();
     Pose3 T = Pose3::Identity();
     if (config_.orientation) T.linear() = R;
     if (config_.acceleration) T.translation() = p;

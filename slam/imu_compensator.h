@@ -112,8 +112,8 @@ class ImuCompensator {
   struct Sample {
     double t_s;
     Eigen::Quaterniond q_world_body;
-    Eigen::Vector3d accel_mps2;  // filtered linear acceleration, world frame, gravity removed
-    Eigen::Vector3d raw_accel_mps2;
+    Eigen::Vector3d accel_mps2;      // filtered linear acceleration, world frame, gravity removed
+    Eigen::Vector3d raw_accel_mps2;  // the specific force as measured, body frame
     Eigen::Quaterniond q_mid_world_body;  // the attitude halfway through the sample's interval
   };
   // The autopilot's attitude at t_s, slerped between the samples' stamps.
