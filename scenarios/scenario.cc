@@ -118,6 +118,9 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
   c->Number("slam.plane_line_reach_m", &k.mapping.plane_line_reach_m, 0.0, 10.0,
             "when those still lie on one line, their plane serves only features this close to "
             "the line [m]");
+  c->Number("slam.plane_line_min_view_cos", &k.mapping.plane_line_min_view_cos, 0.0, 0.99,
+            "such a plane is refused when its normal is within this cosine of perpendicular to "
+            "every view that saw its points: fitted edge-on (0: off)");
   c->Integer("slam.plane_wide_neighbours", &s->slam_plane_wide_neighbours, 5, 64,
              "how many neighbours that wider look-up takes");
   c->Flag("slam.plane_faces", &k.mapping.plane_faces,

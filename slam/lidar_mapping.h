@@ -67,6 +67,14 @@ struct MappingConfig {
   // feature's distance from it. Farther out, on a wall crossed by one scan line of a sparse map
   // (the first sweeps), such planes stood across the wall and pulled the registration along it.
   double plane_line_reach_m = 0.3;
+  // A one-line plane whose normal is within this cosine of perpendicular to every view that saw
+  // its points was fitted edge-on: no beam returns from a surface it grazes that closely (the
+  // UTM-30LX loses beams past about 85 degrees of incidence). Such a fit takes its normal from the
+  // range noise, which lies along the beam: a wall's base crossed by one scan line ahead became
+  // a floor and pitched the climb's first mapping. Refused, that pitch fell from +4.5 to +1.8
+  // mrad (gates/indoor_short, seeds 1-16), and the held-out long corridor went from 26 to 30 of
+  // 48 seeds within 1 % at 1 m/s, from 20 to 25 of 32 at 2 m/s. 0 turns it off.
+  double plane_line_min_view_cos = 0.087;
   // The sweep's own features are thinned to one per voxel of these sizes before matching (LOAM
   // downsizes the current cloud too) [m].
   double sweep_edge_voxel_m = 0.1;
@@ -227,6 +235,7 @@ class LidarMapping {
   std::optional<Nearby> NeighboursOf(const LocalMap& map, const Eigen::Vector3d& p, int k,
                                      int min_count) const;
   bool OtherFace(const Nearby& h, const Eigen::Vector3d& view) const;
+  bool SeenEdgeOn(const Nearby& h) const;
   bool OnOneLine(const Nearby& n) const;
   bool LineAt(const LocalMap& map, const Eigen::Vector3d& p, Correspondence* c) const;
   static void Analyse(Nearby* n);

@@ -98,6 +98,20 @@ bool LidarMapping::OtherFace(const Nearby& h, const Eigen::Vector3d& view) const
   return other > same;
 }
 
+// Whether every neighbour seen from a known view saw the plane within plane_line_min_view_cos of
+// running along it. Unknown views (zero) say nothing; with none known the plane is kept.
+bool LidarMapping::SeenEdgeOn(const Nearby& h) const {
+  if (config_.plane_line_min_view_cos <= 0.0) return false;
+  const Eigen::Vector3d normal = h.eigenvectors.col(0);
+  bool any_view = false;
+  for (int i = 0; i < h.count; ++i) {
+    if (h.views[i].isZero()) continue;
+    if (std::abs(normal.dot(h.views[i])) >= config_.plane_line_min_view_cos) return false;
+    any_view = true;
+  }
+  return any_view;
+}
+
 bool LidarMapping::PlaneAt(const LocalMap& map, const Eigen::Vector3d& p,
                            const Eigen::Vector3d& view, Correspondence* c) const {
   const int k = config_.neighbours;
@@ -105,8 +119,8 @@ bool LidarMapping::PlaneAt(const LocalMap& map, const Eigen::Vector3d& p,
   if (!h) return false;
   // Five points on one scan line fix the plane's normal only up to a turn about the line. When
   // more neighbours reach the scan lines beside it, the plane is theirs; a true single line (a
-  // narrow strip of surface) keeps its five-point plane: refused outright, such planes cost
-  // gates/indoor_short its ATE budget.
+  // narrow strip of surface) keeps its five-point plane near the line, unless it was fitted
+  // edge-on to every view: refused outright, such planes cost the long corridor.
   if (OnOneLine(*h)) {
     std::optional<Nearby> wide = NeighboursOf(map, p, config_.plane_wide_neighbours, k + 1);
     if (wide && !OnOneLine(*wide)) {
@@ -115,6 +129,7 @@ bool LidarMapping::PlaneAt(const LocalMap& map, const Eigen::Vector3d& p,
       const Eigen::Vector3d offset = p - h->centroid;
       const Eigen::Vector3d along = h->eigenvectors.col(2);
       if ((offset - offset.dot(along) * along).norm() > config_.plane_line_reach_m) return false;
+      if (SeenEdgeOn(*h)) return false;
     }
   }
   if (OtherFace(*h, view)) return false;

@@ -1,7 +1,8 @@
 // The mapping tells the faces of a surface apart by where each map point was seen from: a floor
 // seen from above does not take the ceiling seen from below the same slab for its plane, nor one
 // face of a partition the other. Hand-made maps with the answers known: the slab's two faces
-// 0.3 m apart, a partition's 0.1 m apart.
+// 0.3 m apart, a partition's 0.1 m apart. The views also tell a plane fitted to one scan line
+// edge-on, which no beam saw, from a surface.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -102,4 +103,46 @@ TEST_CASE("a partition's far face is not the plane of a feature on its near face
   REQUIRE(both_off.found);
   CHECK(both.offset_m == both_off.offset_m);
   CHECK((both.plane.axis - both_off.plane.axis).norm() == 0.0);
+}
+
+namespace {
+
+// One scan line across a wall x = 4 m, from a sensor at the origin: at the plane voxels'
+// centres along y, each pushed 2 mm along its beam, in and out by turns (range noise). Each
+// point's view is `seen_from` the point, or its beam when seen_from is the origin.
+ProjectedSweep WallLine(const Vector3d& seen_from) {
+  ProjectedSweep line;
+  for (int i = -15; i < 15; ++i) {
+    const Vector3d on_wall(4.0, 0.1 * i + 0.05, 0.0);
+    const Vector3d beam = on_wall.normalized();
+    line.planes.push_back(on_wall + (i % 2 == 0 ? 0.002 : -0.002) * beam);
+    line.plane_views.push_back((on_wall - seen_from).normalized());
+  }
+  return line;
+}
+
+double DegreesFromVertical(const Vector3d& n) {
+  return std::acos(std::min(1.0, std::abs(n.z()))) * 180.0 / M_PI;
+}
+
+}  // namespace
+
+TEST_CASE("a one-line map plane fitted edge-on to every view that saw it is refused", "[slam]") {
+  // The range noise lies along the beams, in the scan's own plane z = 0, so the plane fitted to
+  // the line's five points is that scan plane: the wall's base taken for a floor.
+  const ProjectedSweep line = WallLine(Vector3d::Zero());
+  const Vector3d on_wall(4.0, 0.1, 0.05);
+  const Vector3d beam = on_wall.normalized();
+  MappingConfig kept;
+  kept.plane_line_min_view_cos = 0.0;
+  const Found floor = PlaneFor(line, on_wall, beam, kept);
+  REQUIRE(floor.found);
+  CHECK(DegreesFromVertical(floor.plane.axis) < 0.5);
+  CHECK_FALSE(PlaneFor(line, on_wall, beam).found);
+  // The same points seen from 2 m above the scan plane: the fit is no longer edge-on to the
+  // views (cosine 0.44), and the plane stands; nor is a line of unknown views refused.
+  CHECK(PlaneFor(WallLine(Vector3d(0.0, 0.0, 2.0)), on_wall, beam).found);
+  ProjectedSweep unknown = line;
+  unknown.plane_views.clear();
+  CHECK(PlaneFor(unknown, on_wall, beam).found);
 }
