@@ -109,7 +109,7 @@ namespace {
 
 // One scan line across a wall x = 4 m, from a sensor at the origin: at the plane voxels'
 // centres along y, each pushed 2 mm along its beam, in and out by turns (range noise). Each
-// point's view is `seen_from` the point, or its beam when seen_from is the origin.
+// point's view is the direction to it from seen_from (its beam, for the origin).
 ProjectedSweep WallLine(const Vector3d& seen_from) {
   ProjectedSweep line;
   for (int i = -15; i < 15; ++i) {
@@ -119,10 +119,6 @@ ProjectedSweep WallLine(const Vector3d& seen_from) {
     line.plane_views.push_back((on_wall - seen_from).normalized());
   }
   return line;
-}
-
-double DegreesFromVertical(const Vector3d& n) {
-  return std::acos(std::min(1.0, std::abs(n.z()))) * 180.0 / M_PI;
 }
 
 }  // namespace
@@ -137,7 +133,7 @@ TEST_CASE("a one-line map plane fitted edge-on to every view that saw it is refu
   kept.plane_line_min_view_cos = 0.0;
   const Found floor = PlaneFor(line, on_wall, beam, kept);
   REQUIRE(floor.found);
-  CHECK(DegreesFromVertical(floor.plane.axis) < 0.5);
+  CHECK(std::abs(floor.plane.axis.z()) > std::cos(0.5 * M_PI / 180.0));  // within 0.5 degrees
   CHECK_FALSE(PlaneFor(line, on_wall, beam).found);
   // The same points seen from 2 m above the scan plane: the fit is no longer edge-on to the
   // views (cosine 0.44), and the plane stands; nor is a line of unknown views refused.
