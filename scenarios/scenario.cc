@@ -123,6 +123,9 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
             "every view that saw its points: fitted edge-on (0: off)");
   c->Integer("slam.plane_wide_neighbours", &s->slam_plane_wide_neighbours, 5, 64,
              "how many neighbours that wider look-up takes");
+  c->Flag("slam.occlusion_edge_shift", &k.features.occlusion_edge_shift,
+          "an edge point before an occlusion boundary stands half a sample spacing beyond its "
+          "sample, where the surface's edge is expected (false: the sampled point, as LOAM)");
   c->Flag("slam.plane_faces", &k.mapping.plane_faces,
           "a planar feature's map neighbours seen from the other face of their plane (the "
           "ceiling under a floor, a partition's far side) are another surface, left out");

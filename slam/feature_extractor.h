@@ -43,6 +43,9 @@ struct FeatureConfig {
   double parallel_ratio = 0.02;
   // Neighbours of a step must be within this many steps (no-return gaps break a surface).
   int max_step_gap = 2;
+  // Whether an edge point before an occlusion boundary stands half a sample spacing further on
+  // (EdgePosition). Off, each edge is its sampled point, as in LOAM.
+  bool occlusion_edge_shift = true;
 };
 
 struct Features {
@@ -51,5 +54,14 @@ struct Features {
 };
 
 Features ExtractFeatures(const ScanLine& line, const FeatureConfig& config);
+
+// Where the edge feature at point i stands, body frame. A point whose next return on one side
+// lies more than occlusion_gap_m farther is the last sample of its surface before an occlusion
+// boundary: the surface's true edge lies somewhere between it and where the next beam would have
+// met the surface, a sample spacing on, so its expected place is half the spacing (to the point
+// on its other side) beyond it. Taken as sampled, such edges sit short of the corner by an
+// amount that grows with range and incidence, so one seen first from afar and then from nearby
+// appears to move toward the vehicle. Any other point is its own position.
+Eigen::Vector3d EdgePosition(const ScanLine& line, int i, const FeatureConfig& config);
 
 }  // namespace nodlab::slam

@@ -106,8 +106,13 @@ void Loam::AddLine(const sensors::LidarScan& scan, const ScanLine& line, const F
   const auto add = [&](const std::vector<int>& indices, std::vector<FeaturePoint>* out) {
     for (int i : indices) out->push_back({line.points[i].p_body, line.points[i].t_s, id});
   };
-  add(f.sharp, &sweep_.sharp);
-  add(f.less_sharp, &sweep_.less_sharp);
+  const auto add_edges = [&](const std::vector<int>& indices, std::vector<FeaturePoint>* out) {
+    for (int i : indices) {
+      out->push_back({EdgePosition(line, i, config_.features), line.points[i].t_s, id});
+    }
+  };
+  add_edges(f.sharp, &sweep_.sharp);
+  add_edges(f.less_sharp, &sweep_.less_sharp);
   add(f.flat, &sweep_.flat);
   add(f.less_flat, &sweep_.less_flat);
   // At the scan's middle, which lies before the sweep's end (that is how scans are assigned to

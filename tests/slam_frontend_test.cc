@@ -1,6 +1,7 @@
 // The SLAM front end on synthetic data with known answers: sweep boundaries found in a quantised,
 // jittery encoder stream; the servo angle interpolated at the latch instants; scan lines built
-// on the airframe without its own parts; and eq. (1)'s smoothness picking the corners of a room.
+// on the airframe without its own parts; eq. (1)'s smoothness picking the corners of a room; and
+// an edge before an occlusion boundary placed where its surface's edge is expected.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -257,4 +258,63 @@ TEST_CASE("eq. (1) smoothness equals its definition term by term, and skips wind
     ++computed;
   }
   CHECK(computed > n * 3 / 4);
+}
+
+namespace {
+
+// A level scan from the origin of a wall y = 1 m that ends at x = edge_x, where a doorway's
+// recess sets it back to y = 1.4 m: the wall's last return is an occlusion boundary's near side.
+// Returns the line and, through last, the index of the wall's last return before the edge.
+slam::ScanLine WallToRecess(double edge_x, int* last) {
+  slam::ScanLine line;
+  for (int i = 0; i < Utm30lx::kSteps; ++i) {
+    const double a = Utm30lx::StepAngleRad(i);
+    if (a < 0.2 || a > 1.2) continue;  // the wall ahead on the left only
+    const double on_wall = 1.0 / std::tan(a);
+    const double x = on_wall <= edge_x ? on_wall : 1.4 / std::tan(a);
+    const double y = on_wall <= edge_x ? 1.0 : 1.4;
+    slam::ScanPoint p;
+    p.step = i;
+    p.range_m = static_cast<float>(std::hypot(x, y));
+    p.p_scan = Eigen::Vector2d(x, y);
+    p.p_body = Eigen::Vector3d(x, y, 0.0);
+    if (on_wall <= edge_x && (line.points.empty() || line.points.back().p_body.y() > 1.2)) {
+      *last = static_cast<int>(line.points.size());
+    }
+    line.points.push_back(p);
+  }
+  return line;
+}
+
+}  // namespace
+
+TEST_CASE("an edge before an occlusion boundary stands where the surface's edge is expected",
+          "[slam]") {
+  // The wall's edge anywhere within five sample spacings (4.4 cm apart there): the last sample
+  // falls short of it by half a spacing on average; moved on by half the spacing to the sample
+  // before it, it is right on average.
+  slam::FeatureConfig config;
+  double sampled = 0.0, shifted = 0.0, spacing = 0.0;
+  const int n = 500;
+  for (int k = 0; k < n; ++k) {
+    const double edge_x = 3.0 + 0.22 * (k + 0.5) / n;
+    int last = -1;
+    const slam::ScanLine line = WallToRecess(edge_x, &last);
+    REQUIRE(last > 0);
+    const Eigen::Vector3d& p = line.points[last].p_body;
+    const Eigen::Vector3d edge = slam::EdgePosition(line, last, config);
+    CHECK(edge.y() == Approx(1.0).margin(1e-12));  // along the wall
+    sampled += (p.x() - edge_x) / n;
+    shifted += (edge.x() - edge_x) / n;
+    spacing += std::abs(p.x() - line.points[last + 1].p_body.x()) / n;
+    // A wall point away from the boundary, and any point with the shift off, is its sample.
+    CHECK(slam::EdgePosition(line, last + 5, config) == line.points[last + 5].p_body);
+    slam::FeatureConfig off = config;
+    off.occlusion_edge_shift = false;
+    CHECK(slam::EdgePosition(line, last, off) == p);
+  }
+  INFO("spacing " << spacing << " m, sampled " << sampled << " m, shifted " << shifted << " m");
+  CHECK(spacing == Approx(0.044).margin(0.003));
+  CHECK(sampled == Approx(-0.5 * spacing).margin(0.1 * spacing));
+  CHECK(std::abs(shifted) < 0.1 * spacing);
 }
