@@ -112,12 +112,12 @@ Eigen::Vector3d EdgePosition(const ScanLine& line, int i, const FeatureConfig& c
   const ScanPoint& edge = points[i];
   if (!config.occlusion_edge_shift) return edge.p_body;
   const int n = static_cast<int>(points.size());
-  const auto next_step = [&](int j) {
+  const auto adjacent = [&](int j) {
     return j >= 0 && j < n && std::abs(points[j].step - edge.step) == 1;
   };
   for (const int side : {1, -1}) {
     const int beyond = i + side, before = i - side;
-    if (!next_step(beyond) || !next_step(before)) continue;
+    if (!adjacent(beyond) || !adjacent(before)) continue;
     if (points[beyond].range_m - edge.range_m <= config.occlusion_gap_m) continue;
     if (std::abs(points[before].range_m - edge.range_m) > config.occlusion_gap_m) continue;
     return edge.p_body + 0.5 * (edge.p_body - points[before].p_body);
