@@ -103,18 +103,17 @@ void Loam::Process() {
 
 void Loam::AddLine(const sensors::LidarScan& scan, const ScanLine& line, const Features& f) {
   const int id = next_line_++;
-  const auto add = [&](const std::vector<int>& indices, std::vector<FeaturePoint>* out) {
-    for (int i : indices) out->push_back({line.points[i].p_body, line.points[i].t_s, id});
-  };
-  const auto add_edges = [&](const std::vector<int>& indices, std::vector<FeaturePoint>* out) {
+  const auto add = [&](const std::vector<int>& indices, bool edge, std::vector<FeaturePoint>* out) {
     for (int i : indices) {
-      out->push_back({EdgePosition(line, i, config_.features), line.points[i].t_s, id});
+      const Eigen::Vector3d p =
+          edge ? EdgePosition(line, i, config_.features) : line.points[i].p_body;
+      out->push_back({p, line.points[i].t_s, id});
     }
   };
-  add_edges(f.sharp, &sweep_.sharp);
-  add_edges(f.less_sharp, &sweep_.less_sharp);
-  add(f.flat, &sweep_.flat);
-  add(f.less_flat, &sweep_.less_flat);
+  add(f.sharp, true, &sweep_.sharp);
+  add(f.less_sharp, true, &sweep_.less_sharp);
+  add(f.flat, false, &sweep_.flat);
+  add(f.less_flat, false, &sweep_.less_flat);
   // At the scan's middle, which lies before the sweep's end (that is how scans are assigned to
   // sweeps), so the sweep's final pose never comes out before an odometry pose.
   const double mid_s = scan.StepTime(scan.step_count() / 2);
