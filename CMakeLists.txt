@@ -24,6 +24,7 @@ find_package(tinyxml2 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(ZLIB REQUIRED)
 
 add_subdirectory(slam)
 add_subdirectory(sim)

@@ -1,6 +1,6 @@
 # The `nodlab` program: thin wrappers that translate between the command line and the libraries.
 add_library(nodlab_cli_lib prepared_run.cc output_folder.cc interrupt_watch.cc run_command.cc bench_command.cc bench_rays.cc bench_slam.cc
-            scan_command.cc slam_session.cc map_files.cc metrics_command.cc run_scoring.cc run_gate.cc
+            scan_command.cc slam_feed.cc slam_session.cc replay_command.cc map_files.cc metrics_command.cc run_scoring.cc run_gate.cc
             report_command.cc map_accuracy.cc sensor_export.cc
             sweep_splitter.cc)
 nodlab_target_options(nodlab_cli_lib)

@@ -14,6 +14,7 @@
 #include "cli/map_accuracy.h"
 #include "cli/metrics_command.h"
 #include "cli/prepared_run.h"
+#include "cli/replay_command.h"
 #include "cli/report_command.h"
 #include "cli/run_command.h"
 #include "cli/scan_command.h"
@@ -85,6 +86,9 @@ void AddRun(CLI::App& app, nodlab::cli::RunOptions& run, int& result) {
   cmd->add_flag("--export", run.export_sensors,
                 "also write DIR/export/: raw sweeps, IMU and encoder streams, true LiDAR poses "
                 "(output.export=true)");
+  cmd->add_flag("--record", run.record_sensors,
+                "also write DIR/sensors.nlog: the sensor log `nodlab replay` runs the SLAM on "
+                "(output.record=true)");
   cmd->add_option("--set", run.overrides,
                   "override any scenario key by its dotted path, KEY=VALUE (repeatable); "
                   "`nodlab keys` lists them")
@@ -92,6 +96,24 @@ void AddRun(CLI::App& app, nodlab::cli::RunOptions& run, int& result) {
       ->allow_extra_args(false)
       ->take_all();
   cmd->callback([&] { result = nodlab::cli::RunScenario(run); });
+}
+
+void AddReplay(CLI::App& app, nodlab::cli::ReplayOptions& replay, int& result) {
+  CLI::App* cmd = app.add_subcommand(
+      "replay",
+      "Run the SLAM again on a recorded sensor log (run --record's sensors.nlog) and score it");
+  cmd->add_option("log", replay.log_path, "sensor log (.nlog)")->required();
+  cmd->add_option("--out", replay.out_dir, "output folder (default: replay/ beside the log)");
+  cmd->add_option("--truth", replay.truth_path,
+                  "ground-truth TUM file to score against (default: ground_truth.tum beside the "
+                  "log, if there)");
+  cmd->add_option("--set", replay.overrides,
+                  "override a slam.*, output.octomap_*, gate.* or environment key, KEY=VALUE "
+                  "(repeatable); the sensors and the flight are the log's")
+      ->type_size(1)
+      ->allow_extra_args(false)
+      ->take_all();
+  cmd->callback([&] { result = nodlab::cli::ReplayLog(replay); });
 }
 
 struct BenchOptions {
@@ -194,6 +216,8 @@ int main(int argc, char** argv) {
   int result = 0;
   nodlab::cli::RunOptions run;
   AddRun(app, run, result);
+  nodlab::cli::ReplayOptions replay;
+  AddReplay(app, replay, result);
   BenchOptions bench;
   AddBench(app, bench, result);
   nodlab::cli::ScanOptions scan;

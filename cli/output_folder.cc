@@ -19,7 +19,7 @@ struct RunOutput {
 };
 
 // Every name `nodlab run` writes in its folder (run_command.cc, slam_session.cc).
-constexpr std::array<RunOutput, 11> kRunOutputs = {{{"scenario.yaml", false},
+constexpr std::array<RunOutput, 12> kRunOutputs = {{{"scenario.yaml", false},
                                                     {"ground_truth.tum", false},
                                                     {"flight.json", false},
                                                     {"timing.json", false},
@@ -29,6 +29,7 @@ constexpr std::array<RunOutput, 11> kRunOutputs = {{{"scenario.yaml", false},
                                                     {"map.pcd", false},
                                                     {"map.bt", false},
                                                     {"report.html", false},
+                                                    {"sensors.nlog", false},
                                                     {"export", true}}};
 
 }  // namespace

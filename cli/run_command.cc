@@ -103,33 +103,6 @@ std::string FailureLine(const sim::Simulation& sim, int interrupted_by) {
   return line;
 }
 
-void PrintScore(const metrics::RunMetrics& scored, const std::string& why_unscored) {
-  if (!scored.trajectory) {
-    std::printf("  trajectory not scored: %s\n", why_unscored.c_str());
-    return;
-  }
-  const metrics::TrajectoryMetrics& m = *scored.trajectory;
-  if (!m.loop_closure_drift_pct) {
-    std::printf("  path %.1f m too short for a drift figure\n", m.path_length_m);
-    return;
-  }
-  std::printf("  loop-closure drift %.2f%% (target %.1f%%): %s; ATE %.3f m, end error %.3f m\n",
-              *m.loop_closure_drift_pct, m.drift_target_pct, m.pass ? "PASS" : "FAIL", m.ate_rmse_m,
-              m.end_error_m);
-}
-
-// The scenario's regression budgets, if it sets any: kExitGateFailed naming each one missed.
-int CheckGate(const scenario::Scenario& scenario, const metrics::RunMetrics& scored) {
-  if (!scenario.gate.any()) return kExitOk;
-  const std::vector<std::string> failures = GateFailures(scenario.gate, scored);
-  if (failures.empty()) {
-    std::printf("  gate: PASS (%s)\n", GateSummary(scenario.gate).c_str());
-    return kExitOk;
-  }
-  for (const std::string& f : failures) std::fprintf(stderr, "nodlab run: gate: %s\n", f.c_str());
-  return kExitGateFailed;
-}
-
 }  // namespace
 
 std::vector<std::string> CollectOverrides(const RunOptions& options) {
@@ -140,6 +113,7 @@ std::vector<std::string> CollectOverrides(const RunOptions& options) {
     overrides.push_back("mission.turn_rate_radps=" + Number(*options.turn_rate_radps));
   }
   if (options.export_sensors) overrides.push_back("output.export=true");
+  if (options.record_sensors) overrides.push_back("output.record=true");
   overrides.insert(overrides.end(), options.overrides.begin(), options.overrides.end());
   return overrides;
 }
@@ -150,6 +124,10 @@ int RunScenario(const RunOptions& options) {
   if (run.scenario.output.export_sensors && !run.scenario.slam_enabled) {
     throw InputError(scenario::OriginOf(run.scenario, "output.export") +
                      ": output.export: the export holds the SLAM's sweeps: needs slam.enabled");
+  }
+  if (run.scenario.output.record_sensors && !run.scenario.slam_enabled) {
+    throw InputError(scenario::OriginOf(run.scenario, "output.record") +
+                     ": output.record: the log holds what the SLAM is given: needs slam.enabled");
   }
   const fs::path out = options.out_dir.empty() ? fs::path("runs") / fs::path(path).stem()
                                                : fs::path(options.out_dir);
@@ -208,23 +186,15 @@ int RunScenario(const RunOptions& options) {
               st.max_turn_rate_radps);
   std::printf("  max tracking error %.3f m, landed %.3f m from the take-off point\n",
               st.max_tracking_error_m, st.landing_error_m);
-  if (slam) {
-    const slam::SlamStats& ss = slam->loam().stats();
-    std::printf(
-        "  SLAM: %d sweeps, %d degenerate or unmatched registrations, %d unconverged solves, "
-        "%d odometry answers replaced by the IMU's prediction (slam.json)\n",
-        ss.sweeps,
-        ss.odometry_degenerate + ss.odometry_unmatched + ss.mapping_degenerate +
-            ss.mapping_unregistered,
-        ss.odometry_unconverged + ss.mapping_unconverged, ss.odometry_gated);
-  }
+  if (slam) std::printf("  %s\n", slam->feed().SummaryLine().c_str());
   PrintScore(scored, why_unscored);
   std::printf(
-      "  wrote %s/{scenario.yaml,ground_truth.tum,flight.json,timing.json,metrics.json%s%s}\n",
+      "  wrote %s/{scenario.yaml,ground_truth.tum,flight.json,timing.json,metrics.json%s%s%s}\n",
       out.string().c_str(),
       !slam                                            ? ""
       : run.scenario.output.octomap_resolution_m > 0.0 ? ",estimate.tum,slam.json,map.pcd,map.bt"
                                                        : ",estimate.tum,slam.json,map.pcd",
+      slam && slam->recording() ? ",sensors.nlog" : "",
       slam && slam->exported_sweeps() >= 0 ? ",export/" : "");
   // The report draws what was scored; failing to draw it must not hide the run's own outcome.
   try {
@@ -238,7 +208,7 @@ int RunScenario(const RunOptions& options) {
     // As a shell reports a process the signal ended.
     return interrupted_by != 0 ? 128 + interrupted_by : kExitRunFailed;
   }
-  return CheckGate(run.scenario, scored);
+  return CheckGate("nodlab run", run.scenario.gate, scored);
 }
 
 }  // namespace nodlab::cli

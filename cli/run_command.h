@@ -14,6 +14,7 @@ struct RunOptions {
   std::optional<double> speed_mps;
   std::optional<double> turn_rate_radps;
   bool export_sensors = false;         // --export: output.export=true
+  bool record_sensors = false;         // --record: output.record=true
   std::vector<std::string> overrides;  // KEY=VALUE, applied after the options above
 };
 

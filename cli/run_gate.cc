@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <optional>
 
+#include "cli/prepared_run.h"
+
 namespace nodlab::cli {
 namespace {
 
@@ -48,6 +50,18 @@ std::string GateSummary(const scenario::GateConfig& gate) {
   std::snprintf(text, sizeof(text), "map error p95 <= %.3f m", gate.max_map_error_p95_m);
   add(gate.max_map_error_p95_m, text);
   return out;
+}
+
+int CheckGate(const char* command, const scenario::GateConfig& gate,
+              const metrics::RunMetrics& scored) {
+  if (!gate.any()) return kExitOk;
+  const std::vector<std::string> failures = GateFailures(gate, scored);
+  if (failures.empty()) {
+    std::printf("  gate: PASS (%s)\n", GateSummary(gate).c_str());
+    return kExitOk;
+  }
+  for (const std::string& f : failures) std::fprintf(stderr, "%s: gate: %s\n", command, f.c_str());
+  return kExitGateFailed;
 }
 
 }  // namespace nodlab::cli

@@ -14,6 +14,12 @@ namespace nodlab::cli {
 std::vector<std::string> GateFailures(const scenario::GateConfig& gate,
                                       const metrics::RunMetrics& scored);
 
+// The budgets, if any are set, against the scores: prints "gate: PASS (...)" on stdout and
+// returns kExitOk, or prints "COMMAND: gate: ..." on stderr per missed budget and returns
+// kExitGateFailed.
+int CheckGate(const char* command, const scenario::GateConfig& gate,
+              const metrics::RunMetrics& scored);
+
 // The budgets set, for the run's summary ("drift <= 1.00%, ATE <= 0.300 m").
 std::string GateSummary(const scenario::GateConfig& gate);
 

@@ -63,6 +63,21 @@ metrics::RunMetrics ScoreRun(const FinishedRun& run, std::string* why_unscored) 
   return scored;
 }
 
+void PrintScore(const metrics::RunMetrics& scored, const std::string& why_unscored) {
+  if (!scored.trajectory) {
+    std::printf("  trajectory not scored: %s\n", why_unscored.c_str());
+    return;
+  }
+  const metrics::TrajectoryMetrics& m = *scored.trajectory;
+  if (!m.loop_closure_drift_pct) {
+    std::printf("  path %.1f m too short for a drift figure\n", m.path_length_m);
+    return;
+  }
+  std::printf("  loop-closure drift %.2f%% (target %.1f%%): %s; ATE %.3f m, end error %.3f m\n",
+              *m.loop_closure_drift_pct, m.drift_target_pct, m.pass ? "PASS" : "FAIL", m.ate_rmse_m,
+              m.end_error_m);
+}
+
 void WriteMetricsJson(const std::string& path, const metrics::RunMetrics& metrics) {
   io::WriteFileAtomically(path, metrics::RunMetricsJson(metrics).dump(2) + "\n");
 }

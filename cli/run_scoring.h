@@ -23,6 +23,9 @@ struct FinishedRun {
 // whenever ground_truth.tum reads. *why_unscored (if given) says why the trajectory is absent.
 metrics::RunMetrics ScoreRun(const FinishedRun& run, std::string* why_unscored = nullptr);
 
+// The score's summary line: drift against its target, ATE and end error, or why there is none.
+void PrintScore(const metrics::RunMetrics& scored, const std::string& why_unscored);
+
 // Writes the JSON to a temporary file beside `path` and renames it: never half-written
 // (io::WriteFileAtomically).
 void WriteMetricsJson(const std::string& path, const metrics::RunMetrics& metrics);

@@ -239,6 +239,9 @@ ConfigSchema Bind(Scenario* s) {
   c.Flag("output.export", &s->output.export_sensors,
          "also write export/: the SLAM's sweeps as raw PCDs, its IMU and encoder streams and the "
          "true LiDAR poses, for other SLAM systems (needs slam.enabled)");
+  c.Flag("output.record", &s->output.record_sensors,
+         "also write sensors.nlog: every sample the SLAM gets, in order, for `nodlab replay` "
+         "(needs slam.enabled)");
   c.Number("gate.max_drift_pct", &s->gate.max_drift_pct, 0.0, 100.0,
            "CI budget: a loop-closure drift above this fails the run, exit 4 [%]; 0 = none");
   c.Number("gate.max_ate_m", &s->gate.max_ate_m, 0.0, 1000.0,
@@ -266,6 +269,21 @@ void Validate(const Scenario& s) {
   Require(s.slam_mapping_latency_scans == 0 || !s.slam.threaded_mapping, s,
           "slam.mapping_latency_scans",
           "delays the lockstep mapping's answer: not with slam.threaded_mapping");
+}
+
+// The defaults, then the document's keys (relative paths from base_dir), then the overrides.
+Scenario FromYaml(const YAML::Node& root, const std::string& file, const std::string& base_dir,
+                  const std::vector<std::string>& overrides) {
+  Scenario s = DefaultScenario();
+  s.file = file;
+  ConfigSchema schema = Bind(&s);
+  schema.Read(root, file, base_dir);
+  for (const std::string& assignment : overrides) {
+    schema.Override(assignment, fs::current_path().string());
+  }
+  s.origins = schema.origins();
+  Validate(s);
+  return s;
 }
 
 }  // namespace
@@ -300,16 +318,35 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
     throw ConfigError(path + ":" + std::to_string(documents[1].Mark().line + 1) +
                       ": a second YAML document; a scenario is one");
   }
-  const YAML::Node& root = documents.front();
-  Scenario s = DefaultScenario();
-  s.file = path;
-  ConfigSchema schema = Bind(&s);
-  schema.Read(root, path, fs::absolute(path).parent_path().string());
-  for (const std::string& assignment : overrides) {
-    schema.Override(assignment, fs::current_path().string());
+  return FromYaml(documents.front(), path, fs::absolute(path).parent_path().string(), overrides);
+}
+
+Scenario LoadRecordedScenario(const std::string& yaml, const std::string& label,
+                              const std::vector<std::string>& overrides, bool* world_here) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(label + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
-  s.origins = schema.origins();
-  Validate(s);
+  if (!root.IsMap()) throw ConfigError(label + ": expected a mapping of scenario keys");
+  // Recorded paths are absolute. One not on this machine is dropped before the schema, which
+  // wants the file, and put back as a path after.
+  std::string recorded_world, recorded_vehicle;
+  *world_here = true;
+  for (auto [key, recorded] :
+       {std::pair{"world", &recorded_world}, {"vehicle", &recorded_vehicle}}) {
+    if (!root[key] || !root[key].IsScalar()) continue;
+    *recorded = root[key].Scalar();
+    if (fs::is_regular_file(*recorded)) continue;
+    root.remove(key);
+    *world_here = false;
+  }
+  Scenario s = FromYaml(root, label, fs::current_path().string(), overrides);
+  if (!*world_here) {
+    if (!recorded_world.empty()) s.world = recorded_world;
+    if (!recorded_vehicle.empty()) s.vehicle = recorded_vehicle;
+  }
   return s;
 }
 

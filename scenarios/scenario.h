@@ -22,6 +22,8 @@ struct OutputConfig {
   double octomap_max_range_m = 20.0;
   // Also write export/: the SLAM's sweeps raw, its IMU and encoder streams, true LiDAR poses.
   bool export_sensors = false;
+  // Also write sensors.nlog: the sensor log `nodlab replay` runs the SLAM on again.
+  bool record_sensors = false;
 };
 
 // Regression budgets: a run that misses any of them fails (`nodlab run` exits 4 once every file
@@ -80,6 +82,13 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
 
 // The scenario as a YAML document that LoadScenario reads back to the same values.
 std::string ScenarioToYaml(const Scenario& scenario);
+
+// A scenario recorded in a sensor log (ScenarioToYaml's text; label names it in errors), with the
+// overrides applied. A recorded world or vehicle file not on this machine stays as a path only
+// and *world_here is false: the SLAM needs neither, the map scores and the report need both.
+// Throws ConfigError.
+Scenario LoadRecordedScenario(const std::string& yaml, const std::string& label,
+                              const std::vector<std::string>& overrides, bool* world_here);
 
 // One entry per key: type, range, default and meaning.
 std::string ScenarioKeyReference();

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libmujoco-dev libembree-dev libeigen3-dev libpcl-dev liboctomap-dev libnanoflann-dev
   libglfw3-dev libosmesa6-dev libstb-dev
-  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libtinyxml2-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libtinyxml2-dev zlib1g-dev
   catch2
   gnuplot-nox chromium
 )

@@ -29,13 +29,6 @@ struct SensorConfig {
   bool lidar_sees_airframe = true;
 };
 
-// What the sensors gave since the last Drain, each stream in time order.
-struct SensorStreams {
-  std::vector<LidarScan> scans;
-  std::vector<ServoSample> servo;
-  std::vector<ImuSample> imu;
-};
-
 class SensorRig {
  public:
   // Attaches to a simulation that has not stepped yet; seed derives every sensor's noise.

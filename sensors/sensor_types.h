@@ -86,6 +86,14 @@ struct ImuSample {
   Eigen::Quaterniond q_world_body = Eigen::Quaterniond::Identity();
 };
 
+// What the sensors gave over some interval (since a rig's last Drain, one batch of a log), each
+// stream in time order. The SLAM core takes them in this order: IMU, encoder, scans.
+struct SensorStreams {
+  std::vector<LidarScan> scans;
+  std::vector<ServoSample> servo;
+  std::vector<ImuSample> imu;
+};
+
 // Where the LiDAR sits on the airframe: the extrinsic calibration of the nodding mount. The servo
 // turns the hinge frame about `axis_hinge` (unit); at servo angle 0 the hinge frame is
 // T_body_hinge and the optical centre is T_hinge_lidar from it.
