@@ -29,7 +29,7 @@ using Clock = std::chrono::steady_clock;
 // What a first pass over the whole log found, before anything is written.
 struct LogSurvey {
   int64_t imu = 0, servo = 0, scans = 0;
-  double first_t_s = INFINITY, last_t_s = -INFINITY;
+  double last_t_s = -INFINITY;
   // Where a recording cut short stops: every record before it is whole and is replayed.
   std::optional<std::string> cut;
   uint64_t cut_offset = 0;
@@ -56,7 +56,6 @@ LogSurvey SurveyLog(const std::string& path) {
     while (const std::optional<io::SensorRecord> record = reader->Next()) {
       const int kind = static_cast<int>(record->index());
       (kind == 0 ? survey.imu : kind == 1 ? survey.servo : survey.scans) += 1;
-      survey.first_t_s = std::min(survey.first_t_s, TimeOf(*record));
       survey.last_t_s = std::max(survey.last_t_s, TimeOf(*record));
     }
   } catch (const io::SensorLogError& e) {
@@ -130,8 +129,7 @@ int Replay(const std::string& path, const LogSurvey& survey, SlamFeed* feed) {
   return interrupt.received();
 }
 
-void PrintSurvey(const std::string& path, const LogSurvey& survey, double wall_s) {
-  const double span_s = survey.last_t_s - survey.first_t_s;
+void PrintSurvey(const std::string& path, const LogSurvey& survey, double span_s, double wall_s) {
   std::printf(
       "%s: replayed %.1f s of sensor data (%lld scans, %lld IMU and %lld encoder samples) in "
       "%.1f s (%.0fx real time)\n",
@@ -148,6 +146,8 @@ struct ReplayPlan {
   bool world_here = false;
   fs::path truth;  // empty: none
   fs::path out;
+  // The data's time since the SLAM started, as a run's sim time [s].
+  double span_s() const { return survey.last_t_s - header.t_start_s; }
 };
 
 ReplayPlan PlanReplay(const ReplayOptions& options) {
@@ -181,7 +181,7 @@ ReplayPlan PlanReplay(const ReplayOptions& options) {
 // metrics.json, the summary lines and the report, as `nodlab run` gives them.
 metrics::RunMetrics ScoreReplay(const ReplayPlan& plan, const SlamFeed& feed,
                                 const sim::WorldModel* world, bool complete, double wall_s) {
-  const double span_s = plan.survey.last_t_s - plan.survey.first_t_s;
+  const double span_s = plan.span_s();
   FinishedRun finished;
   finished.out_dir = plan.out.string();
   finished.environment = plan.scenario.environment;
@@ -237,12 +237,12 @@ int ReplayLog(const ReplayOptions& options) {
   const int interrupted_by = Replay(options.log_path, plan.survey, &feed);
   feed.Finish(plan.out.string());
   const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
-  const double span_s = plan.survey.last_t_s - plan.survey.first_t_s;
+  const double span_s = plan.span_s();
   const nlohmann::json timing = {{"wall_time_s", wall_s},
                                  {"realtime_factor", wall_s > 0 ? span_s / wall_s : 0.0}};
   WriteText(plan.out / "timing.json", timing.dump(2) + "\n");
 
-  PrintSurvey(options.log_path, plan.survey, wall_s);
+  PrintSurvey(options.log_path, plan.survey, span_s, wall_s);
   const bool complete = !plan.survey.cut && interrupted_by == 0;
   const metrics::RunMetrics scored = ScoreReplay(plan, feed, world.get(), complete, wall_s);
   std::printf(

@@ -32,6 +32,7 @@ add_executable(nodlab_tests
   metrics_json_test.cc
   map_thinning_test.cc
   mapping_worker_test.cc
+  replay_cli_test.cc
   report_cli_test.cc
   report_html_test.cc
   map_accuracy_test.cc
@@ -45,6 +46,7 @@ add_executable(nodlab_tests
   scene_render_test.cc
   scratch_dir_test.cc
   sensor_export_test.cc
+  sensor_log_test.cc
   sensor_rig_test.cc
   servo_encoder_test.cc
   servo_motor_test.cc
