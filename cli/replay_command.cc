@@ -26,18 +26,24 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-// What a first pass over the whole log found, before anything is written.
+double TimeOf(const io::SensorRecord& record) {
+  return std::visit([](const auto& sample) { return sample.t_s; }, record);
+}
+
+// The samples of a log, or of the part of it replayed, counted.
 struct LogSurvey {
   int64_t imu = 0, servo = 0, scans = 0;
   double last_t_s = -INFINITY;
   // Where a recording cut short stops: every record before it is whole and is replayed.
   std::optional<std::string> cut;
   uint64_t cut_offset = 0;
-};
 
-double TimeOf(const io::SensorRecord& record) {
-  return std::visit([](const auto& sample) { return sample.t_s; }, record);
-}
+  void Count(const io::SensorRecord& record) {
+    const size_t kind = record.index();
+    (kind == 0 ? imu : kind == 1 ? servo : scans) += 1;
+    last_t_s = std::max(last_t_s, TimeOf(record));
+  }
+};
 
 std::unique_ptr<io::SensorLogReader> OpenLog(const std::string& path) {
   try {
@@ -54,9 +60,7 @@ LogSurvey SurveyLog(const std::string& path) {
   std::unique_ptr<io::SensorLogReader> reader = OpenLog(path);
   try {
     while (const std::optional<io::SensorRecord> record = reader->Next()) {
-      const int kind = static_cast<int>(record->index());
-      (kind == 0 ? survey.imu : kind == 1 ? survey.servo : survey.scans) += 1;
-      survey.last_t_s = std::max(survey.last_t_s, TimeOf(*record));
+      survey.Count(*record);
     }
   } catch (const io::SensorLogError& e) {
     if (!e.truncated()) throw InputError(e.what());
@@ -105,12 +109,18 @@ void WriteText(const fs::path& path, const std::string& text) {
   if (!out) throw std::runtime_error(path.string() + ": write failed");
 }
 
+struct Replayed {
+  LogSurvey fed;  // what the core was given
+  int interrupted_by = 0;
+};
+
 // Feeds the log's samples to the core in their recorded order, a batch per run of IMU, encoder
 // and scan records (the order one physics step's samples were given in), until the end, the
-// cut, or a signal. Returns the signal, or 0.
-int Replay(const std::string& path, const LogSurvey& survey, SlamFeed* feed) {
+// cut, or a signal.
+Replayed Replay(const std::string& path, const LogSurvey& survey, SlamFeed* feed) {
   std::unique_ptr<io::SensorLogReader> reader = OpenLog(path);
   const InterruptWatch interrupt;
+  Replayed replayed;
   sensors::SensorStreams batch;
   size_t last_kind = 0;
   while (interrupt.received() == 0 && !(survey.cut && reader->offset() >= survey.cut_offset)) {
@@ -121,12 +131,14 @@ int Replay(const std::string& path, const LogSurvey& survey, SlamFeed* feed) {
       batch = {};
     }
     last_kind = record->index();
+    replayed.fed.Count(*record);
     if (const auto* s = std::get_if<sensors::ImuSample>(&*record)) batch.imu.push_back(*s);
     if (const auto* s = std::get_if<sensors::ServoSample>(&*record)) batch.servo.push_back(*s);
     if (const auto* s = std::get_if<sensors::LidarScan>(&*record)) batch.scans.push_back(*s);
   }
   feed->Add(batch);
-  return interrupt.received();
+  replayed.interrupted_by = interrupt.received();
+  return replayed;
 }
 
 void PrintSurvey(const std::string& path, const LogSurvey& survey, double span_s, double wall_s) {
@@ -146,8 +158,6 @@ struct ReplayPlan {
   bool world_here = false;
   fs::path truth;  // empty: none
   fs::path out;
-  // The data's time since the SLAM started, as a run's sim time [s].
-  double span_s() const { return survey.last_t_s - header.t_start_s; }
 };
 
 ReplayPlan PlanReplay(const ReplayOptions& options) {
@@ -180,8 +190,8 @@ ReplayPlan PlanReplay(const ReplayOptions& options) {
 
 // metrics.json, the summary lines and the report, as `nodlab run` gives them.
 metrics::RunMetrics ScoreReplay(const ReplayPlan& plan, const SlamFeed& feed,
-                                const sim::WorldModel* world, bool complete, double wall_s) {
-  const double span_s = plan.span_s();
+                                const sim::WorldModel* world, bool complete, double span_s,
+                                double wall_s) {
   FinishedRun finished;
   finished.out_dir = plan.out.string();
   finished.environment = plan.scenario.environment;
@@ -234,17 +244,19 @@ int ReplayLog(const ReplayOptions& options) {
   const Clock::time_point start = Clock::now();
   SlamFeed feed(plan.scenario, plan.header.mount, plan.header.t_start_s,
                 plan.header.T_world_body_start, plan.out.string());
-  const int interrupted_by = Replay(options.log_path, plan.survey, &feed);
+  const Replayed replayed = Replay(options.log_path, plan.survey, &feed);
+  const int interrupted_by = replayed.interrupted_by;
   feed.Finish(plan.out.string());
   const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
-  const double span_s = plan.span_s();
+  // The data's time since the SLAM started, as a run's sim time.
+  const double span_s = replayed.fed.last_t_s - plan.header.t_start_s;
   const nlohmann::json timing = {{"wall_time_s", wall_s},
                                  {"realtime_factor", wall_s > 0 ? span_s / wall_s : 0.0}};
   WriteText(plan.out / "timing.json", timing.dump(2) + "\n");
 
-  PrintSurvey(options.log_path, plan.survey, span_s, wall_s);
+  PrintSurvey(options.log_path, replayed.fed, span_s, wall_s);
   const bool complete = !plan.survey.cut && interrupted_by == 0;
-  const metrics::RunMetrics scored = ScoreReplay(plan, feed, world.get(), complete, wall_s);
+  const metrics::RunMetrics scored = ScoreReplay(plan, feed, world.get(), complete, span_s, wall_s);
   std::printf(
       "  wrote %s/{scenario.yaml,estimate.tum,slam.json,map.pcd%s,timing.json,metrics.json%s}\n",
       plan.out.string().c_str(), plan.scenario.output.octomap_resolution_m > 0.0 ? ",map.bt" : "",

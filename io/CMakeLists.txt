@@ -4,6 +4,6 @@ add_library(nodlab_io atomic_file.cc point_cloud_file.cc sensor_log_format.cc se
             sensor_log_writer.cc)
 nodlab_target_options(nodlab_io)
 # PCL public for pcl_cloud_writer.h, the template for a caller's own point type.
-target_link_libraries(nodlab_io PUBLIC Eigen3::Eigen ${PCL_LIBRARIES}
+target_link_libraries(nodlab_io PUBLIC nodlab_sensor_types Eigen3::Eigen ${PCL_LIBRARIES}
                       PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json)
 target_include_directories(nodlab_io PUBLIC ${PCL_INCLUDE_DIRS})
