@@ -12,9 +12,11 @@ int BenchSim(const std::string& scenario_path, bool json);
 // included, and what the moving airframe costs per physics step.
 int BenchRays(const std::string& scenario_path, double duration_s, bool json);
 
-// The SLAM core alone over the mission's recorded sensor stream: CPU per second of sensor data
+// The SLAM core alone over the mission's recorded sensor stream, or a sensor log's (log_path,
+// with the settings it was recorded with; not with scenario_path): CPU per second of sensor data
 // by stage, real-time factor and peak memory, of the fastest of `repeats` passes (and their
 // median), and whether every pass gave the same poses.
-int BenchSlam(const std::string& scenario_path, bool json, int repeats);
+int BenchSlam(const std::string& scenario_path, const std::string& log_path, bool json,
+              int repeats);
 
 }  // namespace nodlab::cli

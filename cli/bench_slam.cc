@@ -1,6 +1,6 @@
 // `nodlab bench slam`: the SLAM core's cost. The default mission's sensor stream is generated
-// once and kept in memory; then LOAM alone runs over it on one thread, timed by thread CPU time
-// through the core's stage hook (the core itself reads no clock).
+// once (or read from a sensor log) and kept in memory; then LOAM alone runs over it on one
+// thread, timed by thread CPU time through the core's stage hook (the core reads no clock).
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -11,8 +11,10 @@
 
 #include "cli/bench_command.h"
 #include "cli/cpu_time.h"
+#include "cli/log_batches.h"
 #include "cli/peak_memory.h"
 #include "cli/prepared_run.h"
+#include "io/sensor_log_reader.h"
 #include "sensors/lidar_mount.h"
 #include "sensors/sensor_rig.h"
 #include "slam/loam.h"
@@ -43,6 +45,14 @@ struct Recording {
   std::vector<sensors::SensorStreams> per_step;  // what each physics step produced
   double sim_s = 0.0;
   slam::Pose3 start = slam::Pose3::Identity();
+};
+
+// The stream to time, with the SLAM settings and the mount it goes with.
+struct Source {
+  std::string name;
+  Recording rec;
+  slam::SlamConfig config;
+  sensors::LidarMount mount;
 };
 
 Recording Record(PreparedRun& run) {
@@ -100,6 +110,52 @@ Pass TimePass(const Recording& rec, const slam::SlamConfig& config,
   return pass;
 }
 
+Source FromScenario(const std::string& scenario_path) {
+  PreparedRun run = PrepareRun(scenario_path, {});
+  Source src;
+  src.name = run.scenario.file;
+  src.rec = Record(run);
+  src.mount = sensors::MountFromModel(run.simulation->model(), run.simulation->vehicle());
+  src.config = scenario::ResolvedSlamConfig(run.scenario);
+  return src;
+}
+
+// A recorded flight: its own settings and mount. A log cut short is timed up to the cut.
+Source FromLog(const std::string& log_path) {
+  Source src;
+  src.name = log_path;
+  std::unique_ptr<io::SensorLogReader> reader;
+  try {
+    reader = std::make_unique<io::SensorLogReader>(log_path);
+    const io::SensorLogHeader& header = reader->header();
+    bool world_here = false;
+    src.config = scenario::ResolvedSlamConfig(scenario::LoadRecordedScenario(
+        header.scenario_yaml, log_path + " (its scenario)", {}, &world_here));
+    src.mount = header.mount;
+    src.rec.start = header.T_world_body_start;
+    src.rec.sim_s = -header.t_start_s;
+  } catch (const io::SensorLogError& e) {
+    throw InputError(e.what());
+  } catch (const scenario::ConfigError& e) {
+    throw InputError(e.what());
+  }
+  LogBatcher batches;
+  sensors::SensorStreams done;
+  double last_t_s = reader->header().t_start_s;
+  try {
+    while (const std::optional<io::SensorRecord> record = reader->Next()) {
+      last_t_s = std::max(last_t_s, std::visit([](const auto& x) { return x.t_s; }, *record));
+      if (batches.Add(*record, &done)) src.rec.per_step.push_back(std::move(done));
+    }
+  } catch (const io::SensorLogError& e) {
+    if (!e.truncated()) throw InputError(e.what());
+    std::fprintf(stderr, "nodlab bench slam: %s: timing what comes before it\n", e.what());
+  }
+  src.rec.per_step.push_back(batches.Flush());
+  src.rec.sim_s += last_t_s;
+  return src;
+}
+
 bool SamePoses(const std::vector<slam::PoseEstimate>& a, const std::vector<slam::PoseEstimate>& b) {
   if (a.size() != b.size()) return false;
   for (size_t i = 0; i < a.size(); ++i) {
@@ -111,14 +167,17 @@ bool SamePoses(const std::vector<slam::PoseEstimate>& a, const std::vector<slam:
 
 }  // namespace
 
-int BenchSlam(const std::string& scenario_path, bool json, int repeats) {
-  PreparedRun run = PrepareRun(scenario_path, {});
-  const Recording rec = Record(run);
-  const sensors::LidarMount mount =
-      sensors::MountFromModel(run.simulation->model(), run.simulation->vehicle());
+int BenchSlam(const std::string& scenario_path, const std::string& log_path, bool json,
+              int repeats) {
+  if (!scenario_path.empty() && !log_path.empty()) {
+    throw InputError("--scenario and --log: the stream comes from one of them");
+  }
+  const Source src = log_path.empty() ? FromScenario(scenario_path) : FromLog(log_path);
+  const Recording& rec = src.rec;
+  const sensors::LidarMount& mount = src.mount;
   const double rss_before_mb = PeakRssMb();
   // One thread by definition: the lockstep mode, whatever the scenario asks for.
-  slam::SlamConfig config = scenario::ResolvedSlamConfig(run.scenario);
+  slam::SlamConfig config = src.config;
   config.threaded_mapping = false;
   // On a shared machine one pass is one draw of its load: the fastest of several is the cost
   // nearest the work itself, the median says how noisy the draws were.
@@ -137,7 +196,7 @@ int BenchSlam(const std::string& scenario_path, bool json, int repeats) {
   const double peak_mb = PeakRssMb();
   const auto per_s = [&](double s) { return 1e3 * s / rec.sim_s; };
   const auto stage = [&](slam::SlamStage k) { return per_s(best.stage_s[static_cast<int>(k)]); };
-  nlohmann::json j = {{"scenario", run.scenario.file},
+  nlohmann::json j = {{"scenario", src.name},
                       {"sensor_time_s", rec.sim_s},
                       {"repeats", repeats},
                       {"cpu_s", best.cpu_s},
@@ -159,7 +218,7 @@ int BenchSlam(const std::string& scenario_path, bool json, int repeats) {
   std::printf(
       "nodlab bench slam: LOAM + IMU compensator on %s, %.1f s of sensor data, one thread, "
       "fastest of %d\n",
-      run.scenario.file.c_str(), rec.sim_s, repeats);
+      src.name.c_str(), rec.sim_s, repeats);
   std::printf("  %-40s %10.2f\n", "CPU per sensor second [ms]", per_s(best.cpu_s));
   std::printf("  %-40s %10.2f\n", "  median of the passes",
               j["cpu_ms_per_sensor_s_median"].get<double>());

@@ -118,6 +118,7 @@ void AddReplay(CLI::App& app, nodlab::cli::ReplayOptions& replay, int& result) {
 
 struct BenchOptions {
   std::string scenario;
+  std::string log;
   bool json = false;
   double duration_s = 30.0;
   int repeats = 1;
@@ -152,8 +153,12 @@ void AddBench(CLI::App& app, BenchOptions& options, int& result) {
                    "passes over the recorded stream; the fastest is reported, with the median "
                    "(default 1)")
       ->check(CLI::Range(1, 1000));
-  slam->callback(
-      [&] { result = nodlab::cli::BenchSlam(options.scenario, options.json, options.repeats); });
+  slam->add_option("--log", options.log,
+                   "time the core on a sensor log (run --record's sensors.nlog) instead, with the "
+                   "settings it was recorded with");
+  slam->callback([&] {
+    result = nodlab::cli::BenchSlam(options.scenario, options.log, options.json, options.repeats);
+  });
   rays->callback(
       [&] { result = nodlab::cli::BenchRays(options.scenario, options.duration_s, options.json); });
 }

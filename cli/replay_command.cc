@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/interrupt_watch.h"
+#include "cli/log_batches.h"
 #include "cli/output_folder.h"
 #include "cli/peak_memory.h"
 #include "cli/prepared_run.h"
@@ -114,29 +115,21 @@ struct Replayed {
   int interrupted_by = 0;
 };
 
-// Feeds the log's samples to the core in their recorded order, a batch per run of IMU, encoder
-// and scan records (the order one physics step's samples were given in), until the end, the
-// cut, or a signal.
+// Feeds the log's samples to the core in their recorded order and batches (LogBatcher), until
+// the end, the cut, or a signal.
 Replayed Replay(const std::string& path, const LogSurvey& survey, SlamFeed* feed) {
   std::unique_ptr<io::SensorLogReader> reader = OpenLog(path);
   const InterruptWatch interrupt;
   Replayed replayed;
-  sensors::SensorStreams batch;
-  size_t last_kind = 0;
+  LogBatcher batches;
+  sensors::SensorStreams done;
   while (interrupt.received() == 0 && !(survey.cut && reader->offset() >= survey.cut_offset)) {
     const std::optional<io::SensorRecord> record = reader->Next();
     if (!record) break;
-    if (record->index() < last_kind) {
-      feed->Add(batch);
-      batch = {};
-    }
-    last_kind = record->index();
     replayed.fed.Count(*record);
-    if (const auto* s = std::get_if<sensors::ImuSample>(&*record)) batch.imu.push_back(*s);
-    if (const auto* s = std::get_if<sensors::ServoSample>(&*record)) batch.servo.push_back(*s);
-    if (const auto* s = std::get_if<sensors::LidarScan>(&*record)) batch.scans.push_back(*s);
+    if (batches.Add(*record, &done)) feed->Add(done);
   }
-  feed->Add(batch);
+  feed->Add(batches.Flush());
   replayed.interrupted_by = interrupt.received();
   return replayed;
 }

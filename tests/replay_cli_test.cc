@@ -160,3 +160,25 @@ TEST_CASE("a damaged log is refused at its byte with nothing written; a cut one 
     CHECK_FALSE(fs::exists(dir.File("x")));
   }
 }
+
+TEST_CASE("bench slam --log times the stream of the scenario that recorded it", "[replay]") {
+  test::TempDir dir;
+  REQUIRE(test::RunNodlab(ShortRun(dir.File("a"), {"--record"})).exit_code == 0);
+  const test::CliResult live =
+      test::RunNodlab({"bench", "slam", "--scenario", dir.File("a/scenario.yaml"), "--json"});
+  const test::CliResult logged =
+      test::RunNodlab({"bench", "slam", "--log", dir.File("a/sensors.nlog"), "--json"});
+  REQUIRE(live.exit_code == 0);
+  REQUIRE(logged.exit_code == 0);
+  const nlohmann::json a = nlohmann::json::parse(live.out), b = nlohmann::json::parse(logged.out);
+  CHECK(b["sweeps"] == a["sweeps"]);
+  CHECK(b["map_points"] == a["map_points"]);
+  CHECK(b["sensor_time_s"].get<double>() == Approx(a["sensor_time_s"].get<double>()).margin(0.01));
+  CHECK(b["passes_identical"] == true);
+
+  const test::CliResult both =
+      test::RunNodlab({"bench", "slam", "--log", dir.File("a/sensors.nlog"), "--scenario",
+                       dir.File("a/scenario.yaml")});
+  CHECK(both.exit_code == 2);
+  CHECK_THAT(both.err, Contains("--scenario and --log"));
+}
