@@ -143,6 +143,11 @@ void BindSlam(ConfigSchema* c, Scenario* s) {
             "0: as slam.motion_sigma_imu_rad, and the start's heading is not held apart either)");
   c->Number("slam.motion_sigma_imu_heading_per_turn", &k.motion_sigma_imu_heading_per_turn, 0.0,
             1.0, "the heading's sigma grows by this share of the sweep's turn");
+  c->Number("slam.unseen_velocity_sigma_mps", &k.unseen_velocity.sigma_mps, 0.0, 10.0,
+            "along a direction the map does not see, the IMU's velocity change over a sweep is "
+            "kept by w = dv^2 / (dv^2 + sigma^2): its error's size [m/s] (0: kept whole)");
+  c->Number("slam.unseen_information", &k.unseen_velocity.max_information, 0.0, 1e6,
+            "a direction is unseen below this many matches' worth of constraint");
   c->Number("slam.odometry_gate_sigma", &k.odometry_gate_sigma, 0.0, 1e9,
             "an odometry answer this many motion-prior sigmas off is replaced by the prior "
             "(0: never)");

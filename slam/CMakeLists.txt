@@ -22,6 +22,7 @@ add_library(nodlab_slam
   servo_track.cc
   sweep_assembler.cc
   sweep_detector.cc
+  unseen_velocity.cc
   voxel_map.cc
 )
 nodlab_target_options(nodlab_slam)

@@ -169,15 +169,19 @@ MotionPrior Loam::Predict(double t1_s, const ImuSweep& imu) const {
 }
 
 // The velocity at the sweep's end, in the body frame there: the sweep's start velocity (what the
-// mapped motion implies, given the IMU's share) plus the IMU's velocity change.
-void Loam::CarryVelocity(const Vector6d& x, double duration_s, const ImuSweep& imu) {
+// mapped motion implies, given the IMU's share) plus the IMU's velocity change, weighed where the
+// map did not see the motion.
+void Loam::CarryVelocity(const Vector6d& x, double duration_s, const ImuSweep& imu,
+                         const Eigen::Matrix3d* information) {
   const Eigen::Matrix3d R_start_end = MotionToPose(x).linear();
   if (imu.active()) {
     const Eigen::Vector3d& b = bias_.bias_mps2();
     const Eigen::Vector3d v0 = (x.tail<3>() - imu.DisplacementWithout(b)) / duration_s;
-    velocity_mps_ = R_start_end.transpose() * (v0 + imu.VelocityChangeWithout(b));
-    velocity_per_bias_ = R_start_end.transpose() *
-                         (imu.displacement_per_bias / duration_s - imu.velocity_change_per_bias);
+    WeighedVelocityChange dv{imu.VelocityChangeWithout(b), Eigen::Matrix3d::Identity()};
+    if (information) dv = UnseenVelocityChange(dv.dv_mps, *information, config_.unseen_velocity);
+    velocity_mps_ = R_start_end.transpose() * (v0 + dv.dv_mps);
+    velocity_per_bias_ = R_start_end.transpose() * (imu.displacement_per_bias / duration_s -
+                                                    dv.jacobian * imu.velocity_change_per_bias);
   } else {
     velocity_mps_ = R_start_end.transpose() * (x.tail<3>() / duration_s);
     velocity_per_bias_.setZero();
@@ -332,7 +336,8 @@ void Loam::TakeMapping(const MappingJob& job) {
     LearnHeadingScale(job);
   }
   // The next sweep starts where this one ended, in the body frame at t1.
-  CarryVelocity(x, job.t1_s - job.t0_s, job.imu);
+  CarryVelocity(x, job.t1_s - job.t0_s, job.imu,
+                report.registered ? &report.translation_information : nullptr);
   last_motion_ = x;
   last_duration_s_ = job.t1_s - job.t0_s;
   T_world_sweep_start_ = job.T_world_end;

@@ -36,6 +36,7 @@
 #include "slam/mapping_worker.h"
 #include "slam/stage_observer.h"
 #include "slam/sweep_assembler.h"
+#include "slam/unseen_velocity.h"
 
 namespace nodlab::slam {
 
@@ -51,6 +52,9 @@ struct SlamConfig {
   // The gyro's scale-factor error in the autopilot's heading, learnt where the map sees the turn
   // and taken out of the attitude (with the IMU's orientation only; on by default).
   HeadingScaleConfig heading_scale;
+  // Along directions the map does not see, the velocity carried into the next sweep takes the
+  // IMU's change only as far as it stands clear of the IMU's error (slam/unseen_velocity.h).
+  UnseenVelocityConfig unseen_velocity;
   // Use the IMU compensator at all; false is LOAM alone (constant-velocity de-skew).
   bool use_imu = true;
   // Odometry runs every this many scan lines (10 = 4 Hz at 40 scans/s), and at each sweep's end.
@@ -167,7 +171,9 @@ class Loam {
   Vector6d Guess(double t_s, const ImuSweep& imu, const MotionPrior& predicted) const;
   MotionPrior Predict(double t1_s, const ImuSweep& imu) const;
   Vector6d WithImuRotation(const Vector6d& x, const ImuSweep& imu) const;
-  void CarryVelocity(const Vector6d& x, double duration_s, const ImuSweep& imu);
+  // information: the mapping's translation information for the sweep (null: not registered).
+  void CarryVelocity(const Vector6d& x, double duration_s, const ImuSweep& imu,
+                     const Eigen::Matrix3d* information = nullptr);
   void Log(double t_s, const std::string& what) { events_.push_back({t_s, what}); }
 
   SlamConfig config_;

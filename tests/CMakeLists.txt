@@ -55,6 +55,7 @@ add_executable(nodlab_tests
   threaded_mapping_test.cc
   trajectory_metrics_test.cc
   trajectory_test.cc
+  unseen_velocity_test.cc
   tum_trajectory_test.cc
   utm30lx_model_test.cc
   voxel_map_test.cc
