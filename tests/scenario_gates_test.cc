@@ -79,6 +79,26 @@ TEST_CASE("gate: up a held-out floor's stair hall to its upper storey meets its 
   CheckGate("scenarios/gates/heldout_stairwell.yaml");
 }
 
+TEST_CASE(
+    "gate: a held-out floor's long corridor, blind along its axis for seconds, meets its "
+    "budgets",
+    "[gate]") {
+  CheckGate("scenarios/gates/heldout_corridor.yaml");
+}
+
+TEST_CASE(
+    "the corridor gate fails when the IMU's whole velocity change is carried where the map "
+    "does not see",
+    "[gate]") {
+  test::TempDir dir;
+  test::CliResult run;
+  const nlohmann::json m = FlyRegressed("scenarios/gates/heldout_corridor.yaml",
+                                        "slam.unseen_velocity_sigma_mps=0", dir, &run);
+  // Weighed, this seed drifts 0.02 % (ATE 0.25 m); carried whole, 12.35 % (5.69 m).
+  CHECK(m["loop_closure_drift_pct"].get<double>() > 1.0);
+  CHECK(run.err.find("nodlab run: gate: loop-closure drift") != std::string::npos);
+}
+
 TEST_CASE("gate: the shortened indoor loop with a gyro 5 % off in scale meets its budgets",
           "[gate]") {
   CheckGate("scenarios/gates/gyro_scale.yaml");
