@@ -133,7 +133,6 @@ Source FromLog(const std::string& log_path) {
         header.scenario_yaml, log_path + " (its scenario)", {}, &world_here));
     src.mount = header.mount;
     src.rec.start = header.T_world_body_start;
-    src.rec.sim_s = -header.t_start_s;
   } catch (const io::SensorLogError& e) {
     throw InputError(e.what());
   } catch (const scenario::ConfigError& e) {
@@ -144,7 +143,7 @@ Source FromLog(const std::string& log_path) {
   double last_t_s = reader->header().t_start_s;
   try {
     while (const std::optional<io::SensorRecord> record = reader->Next()) {
-      last_t_s = std::max(last_t_s, std::visit([](const auto& x) { return x.t_s; }, *record));
+      last_t_s = std::max(last_t_s, io::SampleTime(*record));
       if (batches.Add(*record, &done)) src.rec.per_step.push_back(std::move(done));
     }
   } catch (const io::SensorLogError& e) {
@@ -152,7 +151,7 @@ Source FromLog(const std::string& log_path) {
     std::fprintf(stderr, "nodlab bench slam: %s: timing what comes before it\n", e.what());
   }
   src.rec.per_step.push_back(batches.Flush());
-  src.rec.sim_s += last_t_s;
+  src.rec.sim_s = last_t_s - reader->header().t_start_s;
   return src;
 }
 

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <optional>
 
@@ -19,6 +18,7 @@
 #include "cli/run_gate.h"
 #include "cli/run_scoring.h"
 #include "cli/slam_feed.h"
+#include "io/atomic_file.h"
 #include "io/sensor_log_reader.h"
 
 namespace nodlab::cli {
@@ -26,10 +26,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-double TimeOf(const io::SensorRecord& record) {
-  return std::visit([](const auto& sample) { return sample.t_s; }, record);
-}
 
 // The samples of a log, or of the part of it replayed, counted.
 struct LogSurvey {
@@ -42,7 +38,7 @@ struct LogSurvey {
   void Count(const io::SensorRecord& record) {
     const size_t kind = record.index();
     (kind == 0 ? imu : kind == 1 ? servo : scans) += 1;
-    last_t_s = std::max(last_t_s, TimeOf(record));
+    last_t_s = std::max(last_t_s, io::SampleTime(record));
   }
 };
 
@@ -54,11 +50,12 @@ std::unique_ptr<io::SensorLogReader> OpenLog(const std::string& path) {
   }
 }
 
-// A corrupt record anywhere is bad input, refused before anything is written; a file that stops
-// early is replayed up to where it stops.
-LogSurvey SurveyLog(const std::string& path) {
+// Reads the whole log once before anything is written, its header into *header: a corrupt
+// record anywhere is bad input; a file that stops early is replayed up to where it stops.
+LogSurvey SurveyLog(const std::string& path, io::SensorLogHeader* header) {
   LogSurvey survey;
   std::unique_ptr<io::SensorLogReader> reader = OpenLog(path);
+  *header = reader->header();
   try {
     while (const std::optional<io::SensorRecord> record = reader->Next()) {
       survey.Count(*record);
@@ -102,12 +99,6 @@ void CheckOutFolder(const fs::path& out, const std::vector<fs::path>& inputs) {
                        ", which the replay reads: choose another folder");
     }
   }
-}
-
-void WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw std::runtime_error(path.string() + ": write failed");
 }
 
 struct Replayed {
@@ -156,8 +147,7 @@ struct ReplayPlan {
 ReplayPlan PlanReplay(const ReplayOptions& options) {
   CheckOverrides(options.overrides);
   ReplayPlan plan;
-  plan.survey = SurveyLog(options.log_path);
-  plan.header = OpenLog(options.log_path)->header();
+  plan.survey = SurveyLog(options.log_path, &plan.header);
   try {
     plan.scenario = scenario::LoadRecordedScenario(plan.header.scenario_yaml,
                                                    options.log_path + " (its scenario)",
@@ -229,7 +219,8 @@ int ReplayLog(const ReplayOptions& options) {
   std::unique_ptr<sim::WorldModel> world;
   if (plan.world_here)
     world = std::make_unique<sim::WorldModel>(scenario::LoadWorld(plan.scenario));
-  WriteText(plan.out / "scenario.yaml", scenario::ScenarioToYaml(plan.scenario));
+  io::WriteFileAtomically((plan.out / "scenario.yaml").string(),
+                          scenario::ScenarioToYaml(plan.scenario));
   if (!plan.truth.empty()) {
     fs::copy_file(plan.truth, plan.out / "ground_truth.tum", fs::copy_options::overwrite_existing);
   }
@@ -245,7 +236,7 @@ int ReplayLog(const ReplayOptions& options) {
   const double span_s = replayed.fed.last_t_s - plan.header.t_start_s;
   const nlohmann::json timing = {{"wall_time_s", wall_s},
                                  {"realtime_factor", wall_s > 0 ? span_s / wall_s : 0.0}};
-  WriteText(plan.out / "timing.json", timing.dump(2) + "\n");
+  io::WriteFileAtomically((plan.out / "timing.json").string(), timing.dump(2) + "\n");
 
   PrintSurvey(options.log_path, replayed.fed, span_s, wall_s);
   const bool complete = !plan.survey.cut && interrupted_by == 0;

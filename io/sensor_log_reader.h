@@ -29,6 +29,11 @@ class SensorLogError : public std::runtime_error {
 
 using SensorRecord = std::variant<sensors::ImuSample, sensors::ServoSample, sensors::LidarScan>;
 
+// The host time of a record's sample [s].
+inline double SampleTime(const SensorRecord& record) {
+  return std::visit([](const auto& sample) { return sample.t_s; }, record);
+}
+
 class SensorLogReader {
  public:
   // Opens the log and reads its magic and header; throws SensorLogError.

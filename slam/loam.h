@@ -171,7 +171,9 @@ class Loam {
   Vector6d Guess(double t_s, const ImuSweep& imu, const MotionPrior& predicted) const;
   MotionPrior Predict(double t1_s, const ImuSweep& imu) const;
   Vector6d WithImuRotation(const Vector6d& x, const ImuSweep& imu) const;
-  // information: the mapping's translation information for the sweep (null: not registered).
+  // information: the mapping's translation information for the sweep. Null (the IMU's whole
+  // change) before the map has answered, and for a sweep it did not register, whose pose is
+  // then the odometry's, which saw the motion against the previous sweep.
   void CarryVelocity(const Vector6d& x, double duration_s, const ImuSweep& imu,
                      const Eigen::Matrix3d* information = nullptr);
   void Log(double t_s, const std::string& what) { events_.push_back({t_s, what}); }
