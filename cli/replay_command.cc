@@ -20,6 +20,8 @@
 #include "cli/slam_feed.h"
 #include "io/atomic_file.h"
 #include "io/sensor_log_reader.h"
+#include "sim/sim_error.h"
+#include "sim/world_model.h"
 
 namespace nodlab::cli {
 namespace {
@@ -198,11 +200,12 @@ metrics::RunMetrics ScoreReplay(const ReplayPlan& plan, const SlamFeed& feed,
 
 void WriteReport(const ReplayPlan& plan, const sim::WorldModel* world) {
   if (plan.truth.empty()) return;
-  if (!world) {
+  if (!plan.world_here) {
     std::printf("  no report.html: the recorded world %s is not on this machine\n",
                 plan.scenario.world.c_str());
     return;
   }
+  if (!world) return;  // it did not load: said when it was loaded
   try {
     WriteRunReport(plan.out.string(), (plan.out / "report.html").string(), world);
   } catch (const std::exception& e) {
@@ -215,10 +218,16 @@ void WriteReport(const ReplayPlan& plan, const sim::WorldModel* world) {
 int ReplayLog(const ReplayOptions& options) {
   const ReplayPlan plan = PlanReplay(options);
   PrepareOutputFolder(plan.out);
-  // The recorded world, for the map scores and the report, when it is on this machine.
+  // The recorded world, for the map scores and the report, when it is on this machine and loads;
+  // the SLAM needs none.
   std::unique_ptr<sim::WorldModel> world;
-  if (plan.world_here)
-    world = std::make_unique<sim::WorldModel>(scenario::LoadWorld(plan.scenario));
+  try {
+    if (plan.world_here)
+      world = std::make_unique<sim::WorldModel>(scenario::LoadWorld(plan.scenario));
+  } catch (const sim::SimError& e) {
+    std::fprintf(stderr, "nodlab replay: maps not scored, no report.html: %s: %s\n",
+                 plan.scenario.world.c_str(), e.what());
+  }
   io::WriteFileAtomically((plan.out / "scenario.yaml").string(),
                           scenario::ScenarioToYaml(plan.scenario));
   if (!plan.truth.empty()) {

@@ -103,6 +103,19 @@ TEST_CASE("a recorded run replays to the same bytes without the simulator, and -
   CHECK_THAT(elsewhere.out, Contains("the recorded world /gone/world.xml is not on this machine"));
   CHECK(test::ReadFile(dir.File("m/estimate.tum")) == test::ReadFile(dir.File("a/estimate.tum")));
   CHECK_THAT(test::ReadFile(dir.File("m/scenario.yaml")), Contains("world: /gone/world.xml"));
+
+  // And where it is here but does not load: the maps go unscored, said on stderr.
+  const std::string broken_world = dir.Write("broken.xml", "<mujoco><worldbody>");
+  const std::string broken = dir.File("broken.nlog");
+  CopyLogWithScenario(log, broken, [&](const std::string& yaml) {
+    return std::regex_replace(yaml, std::regex("(^|\n)world: [^\n]*"), "$1world: " + broken_world);
+  });
+  const test::CliResult unloadable = test::RunNodlab(
+      {"replay", broken, "--truth", dir.File("a/ground_truth.tum"), "--out", dir.File("w")});
+  REQUIRE(unloadable.exit_code == 0);
+  CHECK_THAT(unloadable.err, Contains("maps not scored, no report.html"));
+  CHECK(test::ReadFile(dir.File("w/estimate.tum")) == test::ReadFile(dir.File("a/estimate.tum")));
+  CHECK_FALSE(fs::exists(dir.File("w/report.html")));
 }
 
 TEST_CASE("a damaged log is refused at its byte with nothing written; a cut one replays to the cut",
