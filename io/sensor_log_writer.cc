@@ -20,7 +20,6 @@ SensorLogWriter::SensorLogWriter(const std::string& path, const SensorLogHeader&
   if (!file_) throw std::runtime_error(path + ": cannot create file: " + std::strerror(errno));
   if (std::fwrite(kSensorLogMagic, 1, sizeof(kSensorLogMagic), file_) != sizeof(kSensorLogMagic))
     throw std::runtime_error(path + ": write failed");
-  bytes_ = sizeof(kSensorLogMagic);
   Record(SensorRecordKind::kHeader, SensorLogHeaderJson(header));
 }
 
@@ -50,7 +49,6 @@ void SensorLogWriter::Record(SensorRecordKind kind, const std::string& payload) 
   record += Le32(RecordCrc(kind, payload));
   if (std::fwrite(record.data(), 1, record.size(), file_) != record.size())
     throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
-  bytes_ += record.size();
 }
 
 }  // namespace nodlab::io

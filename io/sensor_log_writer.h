@@ -24,14 +24,12 @@ class SensorLogWriter {
   void Add(const sensors::SensorStreams& streams);
   // Writes the end record and closes the file; throws as the constructor.
   void Finish();
-  uint64_t bytes_written() const { return bytes_; }
 
  private:
   void Record(SensorRecordKind kind, const std::string& payload);
 
   std::string path_;
   std::FILE* file_ = nullptr;
-  uint64_t bytes_ = 0;
 };
 
 }  // namespace nodlab::io
